@@ -1,0 +1,3 @@
+cottl_module(ltl
+  SOURCES formula.cpp
+  DEPS cottl_base)

@@ -1,0 +1,1 @@
+cottl_test(ltl_formula_test SOURCES formula_test.cpp DEPS cottl_ltl)
