@@ -1,0 +1,1 @@
+#include "cottl/nlp/domain.hpp"
