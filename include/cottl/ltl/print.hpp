@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "cottl/base/error.hpp"
 #include "cottl/ltl/formula.hpp"
@@ -19,6 +20,13 @@ enum class notation : std::uint8_t {
 
 /// Renders a formula. Precondition: `f.valid()`.
 [[nodiscard]] std::string print(formula f, notation style = notation::spot);
+
+/// `print`, writing the given known proposition names unquoted (as the datasets do: `F & R F X`
+/// with R and X propositions), for reading back with the same `parse_options::propositions`.
+/// When a bare name would be misread (checked by parsing the output), falls back to `print(f,
+/// style)`. Costs one extra parse.
+[[nodiscard]] std::string print(formula f, notation style,
+                                const std::vector<std::string>& propositions);
 
 /// `print(f, notation::spot)`.
 [[nodiscard]] inline std::string to_string(formula f) { return print(f, notation::spot); }
