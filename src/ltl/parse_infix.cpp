@@ -130,6 +130,17 @@ class lexer {
 
   // An identifier: a keyword, an operator letter, Spot's F/G/X prefix rule, or a proposition.
   token word(token& t) {
+    // Spot's rule: `GFa` is G(F(a)); the rest of the word is lexed again. Decided on the first
+    // two characters so that a long `XXXX...a` stays linear.
+    const char c = text_[pos_];
+    if ((c == 'F' || c == 'G' || c == 'X') && pos_ + 1 < text_.size() &&
+        is_ident_char(text_[pos_ + 1])) {
+      t.kind = tok::unary;
+      t.oper = c == 'F' ? op::eventually : c == 'G' ? op::always : op::next;
+      t.text = std::string(1, c);
+      pos_ += 1;
+      return t;
+    }
     std::size_t end = pos_;
     while (end < text_.size() && is_ident_char(text_[end])) ++end;
     const std::string_view w = text_.substr(pos_, end - pos_);
@@ -157,14 +168,6 @@ class lexer {
         pos_ = end;
         return t;
       }
-    }
-    // Spot's rule: `GFa` is G(F(a)); the rest of the word is lexed again.
-    if (w.front() == 'F' || w.front() == 'G' || w.front() == 'X') {
-      t.kind = tok::unary;
-      t.oper = w.front() == 'F' ? op::eventually : w.front() == 'G' ? op::always : op::next;
-      t.text = std::string(1, w.front());
-      pos_ += 1;
-      return t;
     }
     t.kind = tok::prop;
     t.text = std::string(w);
