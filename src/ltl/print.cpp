@@ -39,6 +39,19 @@ bool right_assoc(op k) {
          k == op::strong_release;
 }
 
+// Whether operand i of the binary or n-ary `f` needs parentheses. Minimal for & | U R W M;
+// an operand of -> <-> xor that is itself binary is always parenthesised, so the text means
+// the same whatever precedence a reader gives to these three (Spot's grammar and others differ).
+bool needs_parens(formula f, std::size_t i) {
+  const int p = precedence(f);
+  const int q = precedence(f[i]);
+  if (q >= 6) return false;
+  if (p <= 2) return true;
+  if (q != p) return q < p;
+  const bool left_side = i + 1 < f.arity();
+  return left_side ? right_assoc(f.kind()) : !right_assoc(f.kind());
+}
+
 bool is_keyword(std::string_view name) {
   static constexpr std::string_view words[] = {"xor", "U", "R", "V", "W", "M", "X", "F", "G"};
   return std::find(std::begin(words), std::end(words), name) != std::end(words);
@@ -171,14 +184,9 @@ class printer {
         return;
       default: break;
     }
-    const int p = precedence(f);
-    const bool right = right_assoc(f.kind());
     for (std::size_t i = 0; i < f.arity(); ++i) {
       if (i > 0) out_ += symbol(s, f.kind());
-      const int q = precedence(f[i]);
-      const bool left_side = i + 1 < f.arity();
-      const bool parens = q < p || (q == p && (f.arity() > 2 || (left_side ? right : !right)));
-      child(f[i], parens, s);
+      child(f[i], needs_parens(f, i), s);
     }
   }
 
@@ -219,13 +227,9 @@ class printer {
         return;
       default: break;
     }
-    const int p = precedence(f);
-    const bool right = right_assoc(f.kind());
     for (std::size_t i = 0; i < f.arity(); ++i) {
       if (i > 0) out_ += symbol(spot_symbols, f.kind());
-      const int q = precedence(f[i]);
-      const bool left_side = i + 1 < f.arity();
-      if (q < p || (q == p && (f.arity() > 2 || (left_side ? right : !right)))) {
+      if (needs_parens(f, i)) {
         group(f[i]);
       } else {
         spaced(f[i]);
@@ -242,7 +246,7 @@ class printer {
     }
     std::string_view sym = trim(symbol(spot_symbols, f.kind()));
     // n-ary `&`/`|` as a right-nested chain of binary operators.
-    for (std::size_t i = 0; i + 1 < f.arity(); ++i) {
+    for (std::size_t i = 0; i < std::max<std::size_t>(f.arity(), 2) - 1; ++i) {
       out_ += sym;
       out_ += ' ';
     }

@@ -1,3 +1,5 @@
 cottl_test(ltl_formula_test SOURCES formula_test.cpp DEPS cottl_ltl)
 cottl_test(ltl_parse_test SOURCES parse_test.cpp DEPS cottl_ltl)
 cottl_test(ltl_parse_infix_test SOURCES parse_infix_test.cpp DEPS cottl_ltl)
+cottl_test(ltl_parse_prefix_test SOURCES parse_prefix_test.cpp DEPS cottl_ltl)
+cottl_test(ltl_print_test SOURCES print_test.cpp DEPS cottl_ltl)
