@@ -37,6 +37,8 @@ struct tgba {
   std::uint32_t initial = 0;
   unsigned acc_sets = 0;
   std::vector<std::vector<edge>> out;  ///< out[s]: the edges leaving state s
+  /// Optional state names, one per state when non-empty (translate: the state's obligation).
+  std::vector<std::string> names;
 
   [[nodiscard]] std::size_t num_states() const noexcept { return out.size(); }
   [[nodiscard]] std::size_t num_edges() const noexcept;
@@ -54,5 +56,8 @@ struct limits {
 
 /// The valuation of a letter over the automaton's propositions (names not in `aps` ignored).
 [[nodiscard]] std::uint64_t valuation_of(const tgba& a, const ltl::letter& l);
+
+/// The letter of a valuation: the names of the propositions whose bit is set.
+[[nodiscard]] ltl::letter letter_of(const tgba& a, std::uint64_t valuation);
 
 }  // namespace cottl::automata
