@@ -17,6 +17,10 @@ namespace cottl::nlp {
 struct proposition {
   std::string name;                  ///< as formulas write it (may contain spaces)
   std::vector<std::string> phrases;  ///< other ways instructions mention it (name always counts)
+  std::string description;           ///< what it stands for, for prompts (optional)
+  /// When the proposition holds without being mentioned: "" (never), "always" (in every
+  /// instruction of the domain), "otherwise" (when no other proposition is grounded).
+  std::string implied;
 };
 
 /// A few-shot example. The reasoning fields are optional; prompts use those present.
@@ -43,10 +47,17 @@ struct domain {
   [[nodiscard]] std::vector<std::string> proposition_names() const;
   /// parse_options for this domain's syntax and propositions.
   [[nodiscard]] ltl::parse_options parse_options() const;
+  /// The proposition called `name`, or nullptr.
+  [[nodiscard]] const proposition* find(std::string_view name) const;
+  /// `conventions[key]`, or `fallback` when the domain does not set it.
+  [[nodiscard]] std::string convention(std::string_view key, std::string_view fallback = {}) const;
 };
 
 /// Parses a domain from TOML text; errors name `source_name` and the line.
 [[nodiscard]] result<domain> parse_domain(std::string_view toml_text, std::string_view source_name);
+
+/// Reads and parses one domain file; errors name the file (and line).
+[[nodiscard]] result<domain> load_domain_file(const std::filesystem::path& path);
 
 /// `--domain NAME|PATH`: a built-in domain by name (data/domains/NAME.toml), else a file path.
 [[nodiscard]] result<domain> load_domain(std::string_view name_or_path);

@@ -17,10 +17,15 @@ struct token {
   std::string lemma;  ///< base form ("rooms" -> "room", "going" -> "go")
   std::size_t begin = 0;  ///< byte offset in the instruction
   std::size_t end = 0;
+  bool punct = false;     ///< punctuation ("," "." "/" ...), never part of a mention
 };
 
 /// Splits an instruction into tokens; copes with "do n't", stray punctuation, capitals, UTF-8.
+/// Linear in the input; never fails (invalid UTF-8 bytes are kept inside words).
 [[nodiscard]] std::vector<token> tokenize(std::string_view instruction);
+
+/// The base form of one lower-cased word, by rule ("rooms" -> "room", "went" -> "go").
+[[nodiscard]] std::string lemmatize(std::string_view norm);
 
 /// One mention of a proposition: tokens [first, last) of the tokenised instruction.
 struct mention {
@@ -29,6 +34,7 @@ struct mention {
   std::size_t last = 0;
   std::string text;    ///< the words as written
   double score = 1.0;  ///< 1 for an exact match, lower for a typo-tolerant one
+  std::string phrase;  ///< the domain phrase that matched ("blue room"; "blue" for a lone word)
 };
 
 /// Words that look like a mention but match several propositions, or none.
@@ -44,9 +50,13 @@ struct grounding {
   std::vector<mention> mentions;  ///< in token order, non-overlapping
   std::vector<ambiguity> ambiguous;
   std::vector<ambiguity> unknown;
+  /// Propositions the domain implies without a mention (`implied = "always"|"otherwise"`).
+  std::vector<std::string> implied;
 
-  /// The distinct propositions mentioned, in order of first mention.
+  /// The distinct propositions mentioned, in order of first mention, then the implied ones.
   [[nodiscard]] std::vector<std::string> propositions() const;
+  /// The distinct propositions mentioned, without the implied ones.
+  [[nodiscard]] std::vector<std::string> mentioned() const;
 };
 
 /// Grounds instructions against one domain. Building it compiles the domain's lexicon;

@@ -1,0 +1,301 @@
+// Grounding: longest match of the domain's phrases over the instruction's match keys, with
+// typo tolerance scaled to word length, contexts ("except ... blue"), and reports of the
+// words that look like a place but name none, or several.
+
+#include "cottl/nlp/ground.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+
+#include "lexicon_internal.hpp"
+
+namespace cottl::nlp {
+
+using detail::entry;
+using detail::lexicon;
+
+namespace {
+
+// Common words one or two edits away from a domain word; never corrected ("greet" is not
+// "green", "there" is not "three").
+const std::unordered_set<std::string_view>& protected_words() {
+  static const std::unordered_set<std::string_view> words = {
+      "greet", "great", "greed", "grown", "bloom", "blues", "flour", "flood", "flower", "level",
+      "lever", "never", "fever", "seven", "eleven", "other", "order", "range", "orang", "rooms",
+      "proom", "broom", "groom", "floors", "rather", "reach", "ready", "really", "yell",
+      "purpose", "circle", "couple", "people", "simple", "sample", "single", "corner", "border",
+      "mellow", "fellow", "hollow", "follow", "yellowish", "greens", "cheer", "chain", "chart",
+      "object", "objects", "block", "blocks", "black", "blank", "brick", "stock", "clock",
+      "track", "stack", "check", "there", "where", "three", "these", "those", "their", "while",
+      "white", "whole", "water", "later", "after", "under", "enter", "inter", "outer", "upper",
+      "lower", "lowest", "tower", "power", "cover", "cross", "close", "those", "whose", "house",
+      "horse", "first", "third", "fifth", "tenth", "forth", "north", "south", "sixth", "hence",
+      "since", "stair", "stairs", "start", "state", "stand", "store", "story", "stone", "scene",
+      "theme", "there's", "place", "plane", "plate", "space", "table", "cable", "stable",
+      "carry", "marry", "berry", "every", "avoid", "about", "above", "along", "among", "again",
+      "going", "doing", "being", "moving", "having", "taking", "making", "visit", "exits",
+      "still", "until", "spill", "green", "yellow", "purple", "orange", "floor", "landmark",
+  };
+  return words;
+}
+
+std::size_t allowed_edits(std::size_t length) {
+  if (length >= 8) return 2;
+  if (length >= 5) return 1;
+  return 0;
+}
+
+// A token's candidate keys with their scores: the exact key, else near keys, else a
+// compound ending in a key ("cologreen" -> "green").
+struct candidates {
+  std::uint32_t exact = UINT32_MAX;
+  std::vector<std::pair<std::uint32_t, double>> near;
+};
+
+candidates token_candidates(const lexicon& lex, const token& t, std::string& key_out) {
+  candidates c;
+  if (t.punct) return c;
+  key_out = detail::match_key(t.lemma);
+  if (const auto* id = lex.find(key_out); id != nullptr) {
+    c.exact = *id;
+    return c;
+  }
+  // The written form may be a key where the lemma is not ("leaving" vs a phrase "leaving").
+  if (key_out != t.norm) {
+    if (const auto* id = lex.find(detail::match_key(t.norm)); id != nullptr) {
+      c.exact = *id;
+      return c;
+    }
+  }
+  const std::string& w = key_out;
+  const bool alpha = w.size() >= 5 && std::all_of(w.begin(), w.end(), [](char ch) {
+                       return ch >= 'a' && ch <= 'z';
+                     });
+  if (!alpha || detail::function_word(w) || protected_words().contains(w) ||
+      protected_words().contains(t.norm)) {
+    return c;
+  }
+  for (const std::uint32_t k : lex.fuzzy_keys) {
+    const std::string& key = lex.keys[k];
+    const std::size_t cap = allowed_edits(std::min(w.size(), key.size()));
+    if (cap == 0) continue;
+    const std::size_t dist = detail::edit_distance(w, key, cap);
+    if (dist <= cap) c.near.emplace_back(k, dist == 1 ? 0.85 : 0.7);
+  }
+  if (c.near.empty()) {
+    // A stray prefix glued to a key: "cologreen", "theblue". The key must be long enough that
+    // the split is not a coincidence, and the prefix at least two letters.
+    for (const std::uint32_t k : lex.fuzzy_keys) {
+      const std::string& key = lex.keys[k];
+      if (w.size() >= key.size() + 2 && w.ends_with(key)) c.near.emplace_back(k, 0.75);
+    }
+  }
+  return c;
+}
+
+bool matches(const candidates& c, const std::vector<std::uint32_t>& slot, double& score) {
+  for (const std::uint32_t k : slot) {
+    if (k == c.exact) return true;
+  }
+  for (const auto& [k, s] : c.near) {
+    for (const std::uint32_t want : slot) {
+      if (k == want) {
+        score = std::min(score, s);
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool sentence_end(const token& t) {
+  return t.punct && (t.norm == "." || t.norm == ";" || t.norm == "!" || t.norm == "?");
+}
+
+// The context slots of `e` occur, in order, within the window before token `first`.
+bool context_holds(const entry& e, const std::vector<token>& tokens,
+                   const std::vector<candidates>& cand, std::size_t first) {
+  if (e.context.empty()) return true;
+  std::size_t slot = e.context.size();
+  std::size_t words = 0;
+  std::size_t i = first;
+  while (i > 0 && slot > 0 && words < detail::context_window) {
+    --i;
+    if (sentence_end(tokens[i])) return false;
+    if (tokens[i].punct) continue;
+    ++words;
+    double ignored = 1.0;
+    if (matches(cand[i], e.context[slot - 1], ignored)) --slot;
+  }
+  return slot == 0;
+}
+
+struct match {
+  const entry* best = nullptr;
+  std::size_t length = 0;
+  double score = 0;
+  std::vector<std::uint32_t> tied;  // other propositions that match as well
+};
+
+// Better = longer, then with a context, then closer, then not derived.
+bool better(const entry& a, std::size_t alen, double ascore, const entry& b, std::size_t blen,
+            double bscore) {
+  if (alen != blen) return alen > blen;
+  if (a.context.empty() != b.context.empty()) return !a.context.empty();
+  if (ascore != bscore) return ascore > bscore;
+  return !a.derived && b.derived;
+}
+
+}  // namespace
+
+std::vector<std::string> grounding::mentioned() const {
+  std::vector<std::string> out;
+  for (const auto& m : mentions) {
+    if (std::find(out.begin(), out.end(), m.proposition) == out.end()) out.push_back(m.proposition);
+  }
+  return out;
+}
+
+std::vector<std::string> grounding::propositions() const {
+  std::vector<std::string> out = mentioned();
+  for (const auto& p : implied) {
+    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+  }
+  return out;
+}
+
+struct grounder::impl {
+  explicit impl(const domain& d) : lex(d) {}
+  lexicon lex;
+};
+
+grounder::grounder(const domain& d) : impl_(std::make_unique<impl>(d)) {}
+grounder::~grounder() = default;
+grounder::grounder(grounder&&) noexcept = default;
+grounder& grounder::operator=(grounder&&) noexcept = default;
+
+grounding grounder::ground(std::string_view instruction) const {
+  const lexicon& lex = impl_->lex;
+  grounding g;
+  g.tokens = tokenize(instruction);
+  const std::vector<token>& tokens = g.tokens;
+  const std::size_t n = tokens.size();
+  std::vector<candidates> cand(n);
+  std::vector<std::string> keys(n);
+  for (std::size_t i = 0; i < n; ++i) cand[i] = token_candidates(lex, tokens[i], keys[i]);
+
+  auto text_of = [&](std::size_t first, std::size_t last) {
+    return std::string(instruction.substr(tokens[first].begin,
+                                          tokens[last - 1].end - tokens[first].begin));
+  };
+
+  std::vector<bool> used(n, false);
+  std::size_t i = 0;
+  while (i < n) {
+    if (tokens[i].punct) {
+      ++i;
+      continue;
+    }
+    match m;
+    auto consider = [&](std::uint32_t key) {
+      for (const std::uint32_t ei : lex.by_first[key]) {
+        const entry& e = lex.entries[ei];
+        double score = 1.0;
+        std::size_t j = 0;
+        for (; j < e.body.size(); ++j) {
+          if (i + j >= n || tokens[i + j].punct || !matches(cand[i + j], e.body[j], score)) break;
+        }
+        if (j != e.body.size()) continue;
+        if (!context_holds(e, tokens, cand, i)) continue;
+        if (e.derived) score *= 0.9;
+        if (m.best == nullptr || better(e, j, score, *m.best, m.length, m.score)) {
+          m.best = &e;
+          m.length = j;
+          m.score = score;
+          m.tied.clear();
+        } else if (!better(*m.best, m.length, m.score, e, j, score) &&
+                   e.proposition != m.best->proposition &&
+                   std::find(m.tied.begin(), m.tied.end(), e.proposition) == m.tied.end()) {
+          m.tied.push_back(e.proposition);
+        }
+      }
+    };
+    if (cand[i].exact != UINT32_MAX) consider(cand[i].exact);
+    for (const auto& [k, s] : cand[i].near) consider(k);
+    if (m.best == nullptr) {
+      ++i;
+      continue;
+    }
+    if (!m.tied.empty()) {
+      ambiguity a;
+      a.first = i;
+      a.last = i + m.length;
+      a.text = text_of(i, i + m.length);
+      a.candidates.push_back(lex.propositions[m.best->proposition]);
+      for (const auto p : m.tied) a.candidates.push_back(lex.propositions[p]);
+      std::sort(a.candidates.begin(), a.candidates.end());
+      g.ambiguous.push_back(std::move(a));
+    } else {
+      mention mt;
+      mt.proposition = lex.propositions[m.best->proposition];
+      mt.first = i;
+      mt.last = i + m.length;
+      mt.text = text_of(i, i + m.length);
+      mt.score = m.score;
+      mt.phrase = m.best->phrase;
+      g.mentions.push_back(std::move(mt));
+    }
+    for (std::size_t j = i; j < i + m.length; ++j) used[j] = true;
+    i += m.length;
+  }
+
+  // Words shared by several propositions ("room", "floor", "landmark") that no mention took:
+  // alone they are ambiguous ("the room"); with a content word that is no key they are an
+  // unknown place ("the black room", "landmark 4").
+  for (std::size_t k = 0; k < n; ++k) {
+    if (used[k] || cand[k].exact == UINT32_MAX) continue;
+    const auto& props = lex.users[cand[k].exact];
+    if (props.size() < 2 || detail::function_word(keys[k]) || detail::numeric_key(keys[k])) continue;
+    auto content = [&](std::size_t at) {
+      return at < n && !used[at] && !tokens[at].punct && !detail::function_word(keys[at]) &&
+             cand[at].exact == UINT32_MAX && cand[at].near.empty();
+    };
+    std::size_t first = k;
+    std::size_t last = k + 1;
+    if (k > 0 && content(k - 1) && !detail::numeric_key(keys[k - 1])) first = k - 1;
+    if (content(k + 1) && detail::numeric_key(keys[k + 1])) last = k + 2;
+    ambiguity a;
+    a.first = first;
+    a.last = last;
+    a.text = text_of(first, last);
+    if (first == k && last == k + 1) {
+      for (const auto p : props) a.candidates.push_back(lex.propositions[p]);
+      g.ambiguous.push_back(std::move(a));
+    } else {
+      g.unknown.push_back(std::move(a));
+    }
+    for (std::size_t j = first; j < last; ++j) used[j] = true;
+    k = last - 1;
+  }
+  auto by_position = [](const ambiguity& a, const ambiguity& b) { return a.first < b.first; };
+  std::sort(g.ambiguous.begin(), g.ambiguous.end(), by_position);
+  std::sort(g.unknown.begin(), g.unknown.end(), by_position);
+
+  const std::vector<std::string> said = g.mentioned();
+  bool other = false;
+  for (const auto& name : said) {
+    const auto it = std::find(lex.propositions.begin(), lex.propositions.end(), name);
+    if (it != lex.propositions.end() && lex.implied[it - lex.propositions.begin()] != "always") {
+      other = true;
+    }
+  }
+  for (std::size_t p = 0; p < lex.propositions.size(); ++p) {
+    const bool implied = lex.implied[p] == "always" || (lex.implied[p] == "otherwise" && !other);
+    if (implied && std::find(said.begin(), said.end(), lex.propositions[p]) == said.end()) {
+      g.implied.push_back(lex.propositions[p]);
+    }
+  }
+  return g;
+}
+
+}  // namespace cottl::nlp

@@ -1,0 +1,250 @@
+// Compiling a domain's phrases into match keys, the lone distinctive words ("blue" for
+// "blue room" when no other proposition says blue), and the typo-tolerance helpers.
+
+#include <algorithm>
+#include <set>
+#include <unordered_set>
+
+#include "lexicon_internal.hpp"
+
+namespace cottl::nlp::detail {
+
+namespace {
+
+const std::unordered_map<std::string_view, std::string_view>& ordinals() {
+  static const std::unordered_map<std::string_view, std::string_view> words = {
+      {"first", "1st"},    {"second", "2nd"},  {"third", "3rd"},    {"fourth", "4th"},
+      {"fifth", "5th"},    {"sixth", "6th"},   {"seventh", "7th"},  {"eighth", "8th"},
+      {"ninth", "9th"},    {"tenth", "10th"},  {"1th", "1st"},      {"2th", "2nd"},
+      {"3th", "3rd"},      {"frist", "1st"},   {"fisrt", "1st"},    {"secnd", "2nd"},
+      {"secound", "2nd"},  {"thrid", "3rd"},   {"thirth", "3rd"},
+  };
+  return words;
+}
+
+// Number words fused with an ordinal suffix: "onest", "twond", "threerd", "oneth".
+const std::unordered_map<std::string_view, std::string_view>& fused_ordinals() {
+  static const std::unordered_map<std::string_view, std::string_view> words = {
+      {"one", "1st"}, {"two", "2nd"}, {"three", "3rd"}, {"four", "4th"}, {"five", "5th"},
+      {"six", "6th"}, {"seven", "7th"}, {"eight", "8th"}, {"nine", "9th"}, {"ten", "10th"}};
+  return words;
+}
+
+const std::unordered_set<std::string_view>& function_words() {
+  static const std::unordered_set<std::string_view> words = {
+      // determiners, pronouns, prepositions, conjunctions
+      "the", "a", "an", "this", "that", "these", "those", "another", "other", "same", "any",
+      "each", "every", "all", "some", "no", "its", "it", "them", "they", "you", "your", "me",
+      "my", "i", "we", "our", "there", "here", "which", "what", "where", "who", "one", "1",
+      "to", "of", "in", "on", "at", "into", "onto", "from", "by", "via", "through", "thru",
+      "with", "without", "for", "over", "under", "up", "down", "out", "off", "toward",
+      "towards", "around", "near", "next", "past", "across", "between", "inside", "outside",
+      "within", "behind", "before", "after", "until", "till", "then", "and", "or", "but",
+      "nor", "not", "never", "if", "when", "while", "once", "as", "so", "than", "also",
+      "only", "just", "again", "always", "first", "finally", "now", "back", "be", "do",
+      "can", "will", "should", "must", "may", "might", "please", "way", "else", "either",
+      "neither", "both", "more", "less", "very", "too", "ever", "also", "anywhere",
+      "somewhere", "everywhere", "except", "until", "unless", "whilst", "along",
+      // planning verbs: they precede a place but never describe one
+      "go", "move", "enter", "reach", "visit", "leave", "exit", "pass", "avoid", "stay",
+      "navigate", "fly", "head", "walk", "drive", "get", "come", "return", "push", "pull",
+      "take", "bring", "carry", "pick", "put", "place", "drop", "find", "make", "proceed",
+      "continue", "travel", "remain", "keep", "arrive", "start", "stop", "end", "finish",
+      "touch", "cross", "use", "have", "let", "wait", "turn", "follow", "grab", "search",
+      "scan", "look", "locate", "avoiding", "going", "run", "land", "hover", "circle",
+      "ignore", "skip", "choose", "select", "want", "need", "like", "try", "see", "hit",
+      "explore", "patrol", "deliver", "fetch", "retrieve", "transport", "locate", "being",
+  };
+  return words;
+}
+
+std::vector<std::string> word_keys(std::string_view text) {
+  std::vector<std::string> out;
+  for (const token& t : tokenize(text)) {
+    if (!t.punct) out.push_back(match_key(t.lemma));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string match_key(std::string_view lemma) {
+  if (const auto it = ordinals().find(lemma); it != ordinals().end()) return std::string(it->second);
+  for (const std::string_view suffix : {"st", "nd", "rd", "th"}) {
+    if (lemma.size() > suffix.size() + 2 && lemma.ends_with(suffix)) {
+      const auto it = fused_ordinals().find(lemma.substr(0, lemma.size() - suffix.size()));
+      if (it != fused_ordinals().end()) return std::string(it->second);
+    }
+  }
+  return std::string(lemma);
+}
+
+bool function_word(std::string_view key) { return function_words().contains(key); }
+
+bool numeric_key(std::string_view key) {
+  if (key.empty() || key[0] < '0' || key[0] > '9') return false;
+  std::size_t i = 0;
+  while (i < key.size() && key[i] >= '0' && key[i] <= '9') ++i;
+  const std::string_view rest = key.substr(i);
+  return rest.empty() || rest == "st" || rest == "nd" || rest == "rd" || rest == "th";
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap) {
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  if ((n > m ? n - m : m - n) > cap) return cap + 1;
+  // Three rolling rows of the optimal-string-alignment recurrence; words are short.
+  std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    cur[0] = i;
+    std::size_t row_min = cur[0];
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      std::size_t v = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        v = std::min(v, prev2[j - 2] + 1);
+      }
+      cur[j] = v;
+      row_min = std::min(row_min, v);
+    }
+    if (row_min > cap) return cap + 1;
+    std::swap(prev2, prev);
+    std::swap(prev, cur);
+  }
+  return std::min(prev[m], cap + 1);
+}
+
+result<phrase_pattern> compile_phrase(std::string_view phrase) {
+  phrase_pattern out;
+  bool seen_gap = false;
+  std::vector<slot_words> current;
+  std::size_t i = 0;
+  while (i < phrase.size()) {
+    while (i < phrase.size() && (phrase[i] == ' ' || phrase[i] == '\t')) ++i;
+    std::size_t j = i;
+    while (j < phrase.size() && phrase[j] != ' ' && phrase[j] != '\t') ++j;
+    if (j == i) break;
+    const std::string_view chunk = phrase.substr(i, j - i);
+    i = j;
+    if (chunk == "...") {
+      if (seen_gap) return fail(errc::invalid_input, "a phrase may contain only one '...'");
+      if (current.empty()) return fail(errc::invalid_input, "'...' needs words before it");
+      seen_gap = true;
+      out.context = std::move(current);
+      current.clear();
+      continue;
+    }
+    if (chunk.find('|') != std::string_view::npos) {
+      slot_words alternatives;
+      std::size_t start = 0;
+      while (start <= chunk.size()) {
+        std::size_t bar = chunk.find('|', start);
+        if (bar == std::string_view::npos) bar = chunk.size();
+        const auto keys = word_keys(chunk.substr(start, bar - start));
+        if (keys.size() != 1) {
+          return fail(errc::invalid_input, "each alternative in '" + std::string(chunk) +
+                                               "' must be exactly one word");
+        }
+        alternatives.push_back(keys.front());
+        start = bar + 1;
+      }
+      current.push_back(std::move(alternatives));
+      continue;
+    }
+    for (auto& key : word_keys(chunk)) current.push_back(slot_words{std::move(key)});
+  }
+  if (current.empty()) {
+    return fail(errc::invalid_input,
+                seen_gap ? "'...' needs words after it" : "the phrase has no words");
+  }
+  out.body = std::move(current);
+  return out;
+}
+
+std::uint32_t lexicon::id(const std::string& key) {
+  const auto [it, inserted] = key_ids.emplace(key, static_cast<std::uint32_t>(keys.size()));
+  if (inserted) keys.push_back(key);
+  return it->second;
+}
+
+const std::uint32_t* lexicon::find(std::string_view key) const {
+  const auto it = key_ids.find(std::string(key));
+  return it == key_ids.end() ? nullptr : &it->second;
+}
+
+lexicon::lexicon(const domain& d) {
+  // Plain (context-free) phrases per proposition, to find the distinctive words.
+  std::vector<std::set<std::string>> plain_words(d.propositions.size());
+  std::vector<std::set<std::string>> single_words(d.propositions.size());
+  auto add = [&](std::uint32_t prop, const phrase_pattern& p, std::string phrase, bool derived) {
+    entry e;
+    e.proposition = prop;
+    e.phrase = std::move(phrase);
+    e.derived = derived;
+    for (const auto& s : p.context) {
+      std::vector<std::uint32_t> ids;
+      for (const auto& k : s) ids.push_back(id(k));
+      e.context.push_back(std::move(ids));
+    }
+    for (const auto& s : p.body) {
+      std::vector<std::uint32_t> ids;
+      for (const auto& k : s) ids.push_back(id(k));
+      e.body.push_back(std::move(ids));
+    }
+    entries.push_back(std::move(e));
+  };
+  for (std::uint32_t pi = 0; pi < d.propositions.size(); ++pi) {
+    const proposition& prop = d.propositions[pi];
+    propositions.push_back(prop.name);
+    implied.push_back(prop.implied);
+    std::vector<std::string> phrases{prop.name};
+    phrases.insert(phrases.end(), prop.phrases.begin(), prop.phrases.end());
+    for (const auto& text : phrases) {
+      auto compiled = compile_phrase(text);
+      if (!compiled) continue;  // parse_domain rejects these; an in-memory domain skips them
+      if (compiled->context.empty()) {
+        for (const auto& s : compiled->body) {
+          for (const auto& k : s) plain_words[pi].insert(k);
+        }
+        if (compiled->body.size() == 1 && compiled->body[0].size() == 1) {
+          single_words[pi].insert(compiled->body[0][0]);
+        }
+      }
+      add(pi, *compiled, text, false);
+    }
+  }
+  // A word of a longer phrase that no other proposition uses names its proposition alone
+  // ("blue" for blue_room), unless it is a function word or a number ("1" of "landmark 1").
+  std::unordered_map<std::string, std::vector<std::uint32_t>> word_users;
+  for (std::uint32_t pi = 0; pi < plain_words.size(); ++pi) {
+    for (const auto& w : plain_words[pi]) word_users[w].push_back(pi);
+  }
+  for (std::uint32_t pi = 0; pi < plain_words.size(); ++pi) {
+    for (const auto& w : plain_words[pi]) {
+      if (word_users[w].size() != 1 || single_words[pi].contains(w)) continue;
+      if (function_word(w) || numeric_key(w) || w.size() < 3) continue;
+      phrase_pattern p;
+      p.body.push_back(slot_words{w});
+      add(pi, p, w, true);
+    }
+  }
+  users.assign(keys.size(), {});
+  for (const auto& [w, props] : word_users) {
+    const std::uint32_t k = id(w);
+    if (users.size() < keys.size()) users.resize(keys.size());
+    users[k] = props;
+  }
+  users.resize(keys.size());
+  by_first.assign(keys.size(), {});
+  for (std::uint32_t ei = 0; ei < entries.size(); ++ei) {
+    for (const std::uint32_t k : entries[ei].body.front()) by_first[k].push_back(ei);
+  }
+  for (std::uint32_t k = 0; k < keys.size(); ++k) {
+    const std::string& key = keys[k];
+    const bool alpha = std::all_of(key.begin(), key.end(), [](char c) { return c >= 'a' && c <= 'z'; });
+    if (alpha && key.size() >= 5 && !function_word(key)) fuzzy_keys.push_back(k);
+  }
+}
+
+}  // namespace cottl::nlp::detail

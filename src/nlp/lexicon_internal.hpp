@@ -1,0 +1,73 @@
+#pragma once
+// The compiled form of a domain's phrases, shared by the grounder and the domain loader
+// (which validates phrases with compile_phrase so that a bad one is reported with its line).
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "cottl/base/error.hpp"
+#include "cottl/nlp/domain.hpp"
+#include "cottl/nlp/ground.hpp"
+
+namespace cottl::nlp::detail {
+
+/// One word position of a phrase: its alternatives, as match keys ("except|not" -> 2 keys).
+using slot_words = std::vector<std::string>;
+
+/// A phrase "cue ... words": `context` must occur before the mention (within a few words,
+/// not consumed), `body` is the mention itself.
+struct phrase_pattern {
+  std::vector<slot_words> context;
+  std::vector<slot_words> body;
+};
+
+/// Parses a domain phrase: words separated by spaces, `a|b` alternatives for one word, and at
+/// most one ` ... ` separating a context from the body. Errors say what is wrong.
+[[nodiscard]] result<phrase_pattern> compile_phrase(std::string_view phrase);
+
+/// The key a token is matched by: its lemma, with ordinals canonical ("first", "onest" -> "1st").
+[[nodiscard]] std::string match_key(std::string_view lemma);
+
+/// Words that never start, end or fuzzily match a mention on their own ("the", "go", "to").
+[[nodiscard]] bool function_word(std::string_view key);
+
+/// True for "1", "12", "1st", "3rd".
+[[nodiscard]] bool numeric_key(std::string_view key);
+
+/// Optimal-string-alignment distance (Damerau with adjacent transpositions), capped: returns
+/// `cap + 1` as soon as the distance must exceed `cap`.
+[[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap);
+
+/// How far a context may stand before the mention, in words.
+inline constexpr std::size_t context_window = 6;
+
+struct entry {
+  std::uint32_t proposition = 0;
+  std::vector<std::vector<std::uint32_t>> context;  ///< key ids per slot
+  std::vector<std::vector<std::uint32_t>> body;     ///< key ids per slot
+  std::string phrase;
+  bool derived = false;  ///< a lone distinctive word taken from a longer phrase
+};
+
+/// A domain's phrases, compiled for matching. Immutable after construction.
+struct lexicon {
+  explicit lexicon(const domain& d);
+
+  std::vector<std::string> propositions;
+  std::vector<std::string> implied;  ///< per proposition: "", "always", "otherwise"
+  std::unordered_map<std::string, std::uint32_t> key_ids;
+  std::vector<std::string> keys;
+  std::vector<entry> entries;
+  std::vector<std::vector<std::uint32_t>> by_first;  ///< key id -> entries whose body starts with it
+  std::vector<std::uint32_t> fuzzy_keys;              ///< keys long enough for typo tolerance
+  /// key id -> the propositions whose plain phrases use it (for ambiguity reports).
+  std::vector<std::vector<std::uint32_t>> users;
+
+  [[nodiscard]] std::uint32_t id(const std::string& key);  // adds when missing
+  [[nodiscard]] const std::uint32_t* find(std::string_view key) const;
+};
+
+}  // namespace cottl::nlp::detail
