@@ -31,7 +31,7 @@ tl::unexpected<error> bad(std::string_view source, const toml::node& where, std:
 }
 
 const std::set<std::string, std::less<>> known_top = {
-    "name", "syntax", "style", "description", "proposition", "example", "conventions"};
+    "name", "syntax", "style", "description", "proposition", "example", "conventions", "ignore"};
 const std::set<std::string, std::less<>> known_prop = {"name", "phrases", "description",
                                                         "implied"};
 const std::set<std::string, std::less<>> known_example = {
@@ -323,6 +323,15 @@ result<domain> parse_domain(std::string_view toml_text, std::string_view source_
     return bad(source_name, root, "the domain has no [[proposition]]");
   }
 
+  COTTL_ASSIGN_OR_RETURN(d.ignore, string_list(source_name, root, "ignore", "the domain"));
+  if (const auto* arr = root.get_as<toml::array>("ignore"); arr != nullptr) {
+    for (std::size_t i = 0; i < d.ignore.size(); ++i) {
+      if (auto compiled = detail::compile_phrase(d.ignore[i]); !compiled) {
+        return bad(source_name, *arr->get(i),
+                   "bad phrase '" + d.ignore[i] + "' in 'ignore': " + compiled.error().message);
+      }
+    }
+  }
   COTTL_ASSIGN_OR_RETURN(d.conventions,
                          string_table(source_name, root, "conventions", "the domain"));
 

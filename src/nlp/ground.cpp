@@ -124,8 +124,8 @@ bool context_holds(const entry& e, const std::vector<token>& tokens,
     if (sentence_end(tokens[i])) return false;
     if (tokens[i].punct) continue;
     ++words;
-    double ignored = 1.0;
-    if (matches(cand[i], e.context[slot - 1], ignored)) --slot;
+    double unused_score = 1.0;
+    if (matches(cand[i], e.context[slot - 1], unused_score)) --slot;
   }
   return slot == 0;
 }
@@ -144,6 +144,96 @@ bool better(const entry& a, std::size_t alen, double ascore, const entry& b, std
   if (a.context.empty() != b.context.empty()) return !a.context.empty();
   if (ascore != bscore) return ascore > bscore;
   return !a.derived && b.derived;
+}
+
+bool coordinator(const token& t) {
+  return t.norm == "and" || t.norm == "or" || t.norm == "," || t.norm == "/" || t.norm == "&" ||
+         t.norm == "nor";
+}
+
+bool same_slots(const std::vector<std::vector<std::uint32_t>>& a, std::size_t a_from,
+                const std::vector<std::vector<std::uint32_t>>& b, std::size_t b_from,
+                std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) {
+    if (a[a_from + k] != b[b_from + k]) return false;
+  }
+  return true;
+}
+
+// Coordination with an elided head: "the first and third floor" (the first floor), "landmark
+// one or two" (landmark two). A lone word next to a coordinator borrows the rest of the phrase
+// from the neighbouring mention when the domain has a phrase that differs only in that word.
+template <class TextOf>
+void add_elided(const lexicon& lex, const std::vector<token>& tokens,
+                const std::vector<candidates>& cand, std::vector<bool>& used,
+                std::vector<const entry*>& matched, grounding& g, TextOf&& text_of) {
+  const std::size_t count = g.mentions.size();
+  for (std::size_t mi = 0; mi < count; ++mi) {
+    const entry& e = *matched[mi];
+    const std::size_t len = e.body.size();
+    if (len < 2 || !e.context.empty()) continue;
+    auto find_variant = [&](std::size_t at, bool first_slot) -> const entry* {
+      if (cand[at].exact == UINT32_MAX) return nullptr;
+      if (detail::function_word(lex.keys[cand[at].exact])) return nullptr;
+      for (const auto& other : lex.entries) {
+        if (other.body.size() != len || !other.context.empty() || other.proposition == e.proposition ||
+            other.proposition == detail::ignored) {
+          continue;
+        }
+        const auto& slot = first_slot ? other.body.front() : other.body.back();
+        if (std::find(slot.begin(), slot.end(), cand[at].exact) == slot.end()) continue;
+        if (first_slot ? same_slots(other.body, 1, e.body, 1, len - 1)
+                       : same_slots(other.body, 0, e.body, 0, len - 1)) {
+          return &other;
+        }
+      }
+      return nullptr;
+    };
+    auto add = [&](std::size_t at, const entry* variant) {
+      mention mt;
+      mt.proposition = lex.propositions[variant->proposition];
+      mt.first = at;
+      mt.last = at + 1;
+      mt.text = text_of(at, at + 1);
+      mt.score = 0.9;
+      mt.phrase = variant->phrase;
+      g.mentions.push_back(std::move(mt));
+      matched.push_back(variant);
+      used[at] = true;
+    };
+    // Backwards: "first , second and [third floor]".
+    std::size_t at = g.mentions[mi].first;
+    while (at >= 2 && coordinator(tokens[at - 1]) && !used[at - 2] && !tokens[at - 2].punct) {
+      const entry* variant = find_variant(at - 2, true);
+      if (variant == nullptr) break;
+      add(at - 2, variant);
+      at -= 2;
+    }
+    // Forwards: "[landmark one] and two".
+    at = g.mentions[mi].last;
+    while (at + 1 < tokens.size() && coordinator(tokens[at]) && !used[at + 1] &&
+           !tokens[at + 1].punct) {
+      const entry* variant = find_variant(at + 1, false);
+      if (variant == nullptr) break;
+      add(at + 1, variant);
+      at += 2;
+    }
+  }
+  if (g.mentions.size() != count) {
+    std::vector<std::size_t> order(g.mentions.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return g.mentions[a].first < g.mentions[b].first;
+    });
+    std::vector<mention> sorted;
+    std::vector<const entry*> sorted_entries;
+    for (const std::size_t k : order) {
+      sorted.push_back(std::move(g.mentions[k]));
+      sorted_entries.push_back(matched[k]);
+    }
+    g.mentions = std::move(sorted);
+    matched = std::move(sorted_entries);
+  }
 }
 
 }  // namespace
@@ -190,6 +280,7 @@ grounding grounder::ground(std::string_view instruction) const {
   };
 
   std::vector<bool> used(n, false);
+  std::vector<const entry*> matched;  // the entry of each mention
   std::size_t i = 0;
   while (i < n) {
     if (tokens[i].punct) {
@@ -214,6 +305,7 @@ grounding grounder::ground(std::string_view instruction) const {
           m.score = score;
           m.tied.clear();
         } else if (!better(*m.best, m.length, m.score, e, j, score) &&
+                   e.proposition != detail::ignored && m.best->proposition != detail::ignored &&
                    e.proposition != m.best->proposition &&
                    std::find(m.tied.begin(), m.tied.end(), e.proposition) == m.tied.end()) {
           m.tied.push_back(e.proposition);
@@ -226,7 +318,9 @@ grounding grounder::ground(std::string_view instruction) const {
       ++i;
       continue;
     }
-    if (!m.tied.empty()) {
+    if (m.best->proposition == detail::ignored) {
+      // consumed: words that look like a mention but are none
+    } else if (!m.tied.empty()) {
       ambiguity a;
       a.first = i;
       a.last = i + m.length;
@@ -244,10 +338,13 @@ grounding grounder::ground(std::string_view instruction) const {
       mt.score = m.score;
       mt.phrase = m.best->phrase;
       g.mentions.push_back(std::move(mt));
+      matched.push_back(m.best);
     }
     for (std::size_t j = i; j < i + m.length; ++j) used[j] = true;
     i += m.length;
   }
+
+  add_elided(lex, tokens, cand, used, matched, g, text_of);
 
   // Words shared by several propositions ("room", "floor", "landmark") that no mention took:
   // alone they are ambiguous ("the room"); with a content word that is no key they are an

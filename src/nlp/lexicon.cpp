@@ -198,7 +198,9 @@ lexicon::lexicon(const domain& d) {
     const proposition& prop = d.propositions[pi];
     propositions.push_back(prop.name);
     implied.push_back(prop.implied);
-    std::vector<std::string> phrases{prop.name};
+    // A one-letter name ("B") is how formulas write it, not how instructions say it.
+    std::vector<std::string> phrases;
+    if (prop.name.size() > 1) phrases.push_back(prop.name);
     phrases.insert(phrases.end(), prop.phrases.begin(), prop.phrases.end());
     for (const auto& text : phrases) {
       auto compiled = compile_phrase(text);
@@ -213,6 +215,9 @@ lexicon::lexicon(const domain& d) {
       }
       add(pi, *compiled, text, false);
     }
+  }
+  for (const auto& text : d.ignore) {
+    if (auto compiled = compile_phrase(text); compiled) add(ignored, *compiled, text, false);
   }
   // A word of a longer phrase that no other proposition uses names its proposition alone
   // ("blue" for blue_room), unless it is a function word or a number ("1" of "landmark 1").

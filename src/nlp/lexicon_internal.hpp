@@ -44,6 +44,9 @@ struct phrase_pattern {
 /// How far a context may stand before the mention, in words.
 inline constexpr std::size_t context_window = 6;
 
+/// The proposition of an `ignore` entry: consumed, but no mention.
+inline constexpr std::uint32_t ignored = UINT32_MAX;
+
 struct entry {
   std::uint32_t proposition = 0;
   std::vector<std::vector<std::uint32_t>> context;  ///< key ids per slot

@@ -39,6 +39,8 @@ struct domain {
   ltl::notation style = ltl::notation::spot;   ///< how this domain's formulas are printed
   std::string description;                     ///< one paragraph for prompts (optional)
   std::vector<proposition> propositions;
+  /// Phrases that look like a mention but are none ("yellow object" in a world of rooms).
+  std::vector<std::string> ignore;
   std::vector<example> examples;
   /// Domain conventions as data (keys documented in data/domains/README.md).
   std::map<std::string, std::string> conventions;
