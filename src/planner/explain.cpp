@@ -79,11 +79,52 @@ void chain_of(ltl::formula g, std::vector<ltl::formula>& chain) {
   if (later) chain_of(*later, chain);
 }
 
+const char* symbol(ltl::op k) {
+  switch (k) {
+    case ltl::op::neg: return "!";
+    case ltl::op::next: return "X ";
+    case ltl::op::eventually: return "F ";
+    case ltl::op::always: return "G ";
+    case ltl::op::conj: return " & ";
+    case ltl::op::disj: return " | ";
+    case ltl::op::implies: return " -> ";
+    case ltl::op::iff: return " <-> ";
+    case ltl::op::exclusive_or: return " xor ";
+    case ltl::op::until: return " U ";
+    case ltl::op::release: return " R ";
+    case ltl::op::weak_until: return " W ";
+    case ltl::op::strong_release: return " M ";
+    default: return "";
+  }
+}
+
 }  // namespace
+
+std::string readable(ltl::formula f) {
+  switch (f.kind()) {
+    case ltl::op::tt: return "true";
+    case ltl::op::ff: return "false";
+    case ltl::op::ap: return ltl::bare_name_ok(f.name()) ? f.name() : "\"" + f.name() + "\"";
+    default: break;
+  }
+  if (f.arity() == 1) {
+    const ltl::formula g = f[0];
+    const bool wrap = g.arity() > 1;
+    return std::string(symbol(f.kind())) + (wrap ? "(" + readable(g) + ")" : readable(g));
+  }
+  std::string out;
+  for (std::size_t i = 0; i < f.arity(); ++i) {
+    const ltl::formula g = f[i];
+    const bool wrap = g.arity() > 1;
+    if (i > 0) out += symbol(f.kind());
+    out += wrap ? "(" + readable(g) + ")" : readable(g);
+  }
+  return out;
+}
 
 std::string explain_no_plan(const map& m, ltl::formula f, const plan_options& options) {
   const automata::limits& bounds = options.search.bounds;
-  const std::string formula_text = ltl::print(f);
+  const std::string formula_text = readable(f);
   if (auto sat = automata::satisfiable(f, bounds); sat && !*sat) {
     return "the formula " + formula_text + " is unsatisfiable: no sequence of places satisfies it";
   }
@@ -119,11 +160,11 @@ std::string explain_no_plan(const map& m, ltl::formula f, const plan_options& op
                              : std::vector<ltl::formula>{f};
   std::vector<invariant> invariants;
   for (ltl::formula c : conjuncts) {
-    if (c.is(ltl::op::always) && c[0].is_boolean()) invariants.push_back({c[0], ltl::print(c)});
+    if (c.is(ltl::op::always) && c[0].is_boolean()) invariants.push_back({c[0], readable(c)});
     if (c.is_boolean()) {
       if (!holds_in(c, m.regions[m.start])) {
         return "the start region " + quote(m.regions[m.start].id) + " does not satisfy " +
-               ltl::print(c) + ", which the formula requires at the start";
+               readable(c) + ", which the formula requires at the start";
       }
     }
   }
@@ -168,9 +209,9 @@ std::string explain_no_plan(const map& m, ltl::formula f, const plan_options& op
         from = hits;
         continue;
       }
-      const std::string what = ltl::print(target);
+      const std::string what = readable(target);
       const std::string where = step == 0 ? "the start " + quote(m.regions[m.start].id)
-                                          : "the regions where " + ltl::print(chain[step - 1]) + " holds";
+                                          : "the regions where " + readable(chain[step - 1]) + " holds";
       const std::vector<bool> free = closure(m, from, everything);
       std::vector<std::uint32_t> free_hits;
       for (std::uint32_t r = 0; r < n; ++r) {
@@ -178,7 +219,7 @@ std::string explain_no_plan(const map& m, ltl::formula f, const plan_options& op
       }
       if (free_hits.empty()) {
         return "no region where " + what + " holds can be reached from " + where + " (needed by " +
-               ltl::print(c) + ")";
+               readable(c) + ")";
       }
       // The forbidden regions on the border of what can be reached.
       std::vector<std::uint32_t> blockers;
@@ -195,8 +236,8 @@ std::string explain_no_plan(const map& m, ltl::formula f, const plan_options& op
             }
           }
           if (guard && step == 0 && !holds_in(*guard, m.regions[a.to]) &&
-              std::find(rules.begin(), rules.end(), ltl::print(c)) == rules.end()) {
-            rules.push_back(ltl::print(c));
+              std::find(rules.begin(), rules.end(), readable(c)) == rules.end()) {
+            rules.push_back(readable(c));
           }
         }
       }

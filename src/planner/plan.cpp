@@ -109,7 +109,7 @@ class tracer {
       serves.push_back(std::move(what));
     }
   }
-  [[nodiscard]] static std::string text(ltl::formula f) { return ltl::print(f); }
+  [[nodiscard]] static std::string text(ltl::formula f) { return readable(f); }
 
   const ltl::lasso& word_;
   lasso_plan& out_;
@@ -152,7 +152,7 @@ result<lasso_plan> plan(const map& m, ltl::formula f, const plan_options& option
   const ltl::lasso word = word_of(m, run);
   if (!ltl::holds(f, word)) {
     return fail(errc::internal,
-                "the plan found for " + ltl::print(f) + " does not satisfy it: " +
+                "the plan found for " + readable(f) + " does not satisfy it: " +
                     ltl::to_string(word) + " (a bug in the automaton or the product)");
   }
   return annotate(m, f, run);

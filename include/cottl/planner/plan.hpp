@@ -57,4 +57,8 @@ struct lasso_plan {
 [[nodiscard]] std::string explain_no_plan(const map& m, ltl::formula f,
                                           const plan_options& options = {});
 
+/// A formula for people: Spot's operators with spaces, every binary operand that is not a
+/// proposition in parentheses (`F (red_room & F blue_room)`, `G !blue_room`, `!a U b`).
+[[nodiscard]] std::string readable(ltl::formula f);
+
 }  // namespace cottl::planner
