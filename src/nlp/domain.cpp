@@ -33,7 +33,7 @@ tl::unexpected<error> bad(std::string_view source, const toml::node& where, std:
 const std::set<std::string, std::less<>> known_top = {
     "name", "syntax", "style", "description", "proposition", "example", "conventions", "ignore"};
 const std::set<std::string, std::less<>> known_prop = {"name", "phrases", "description",
-                                                        "implied"};
+                                                        "implied", "implied_by", "implies"};
 const std::set<std::string, std::less<>> known_example = {
     "instruction", "formula", "roles", "subgoals", "explanation", "rationale"};
 
@@ -168,6 +168,10 @@ result<proposition> read_proposition(std::string_view source, const toml::table&
     return bad(source, *table.get("implied"),
                "unknown 'implied' value (expected \"always\" or \"otherwise\")");
   }
+  COTTL_ASSIGN_OR_RETURN(p.implied_by,
+                         string_list(source, table, "implied_by", "proposition '" + p.name + "'"));
+  COTTL_ASSIGN_OR_RETURN(p.implies,
+                         string_list(source, table, "implies", "proposition '" + p.name + "'"));
   const auto* phrase_nodes = table.get_as<toml::array>("phrases");
   for (std::size_t i = 0; i < p.phrases.size(); ++i) {
     auto compiled = detail::compile_phrase(p.phrases[i]);
@@ -321,6 +325,18 @@ result<domain> parse_domain(std::string_view toml_text, std::string_view source_
       }));
   if (d.propositions.empty()) {
     return bad(source_name, root, "the domain has no [[proposition]]");
+  }
+  {
+    const auto* props = root.get_as<toml::array>("proposition");
+    for (std::size_t i = 0; i < d.propositions.size(); ++i) {
+      for (const auto& other : d.propositions[i].implies) {
+        if (d.find(other) == nullptr || other == d.propositions[i].name) {
+          const toml::node* node = props->get(i)->as_table()->get("implies");
+          return bad(source_name, *node, "'implies' of '" + d.propositions[i].name +
+                                             "' names '" + other + "', which is no other proposition");
+        }
+      }
+    }
   }
 
   COTTL_ASSIGN_OR_RETURN(d.ignore, string_list(source_name, root, "ignore", "the domain"));

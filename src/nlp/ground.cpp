@@ -378,19 +378,47 @@ grounding grounder::ground(std::string_view instruction) const {
   std::sort(g.ambiguous.begin(), g.ambiguous.end(), by_position);
   std::sort(g.unknown.begin(), g.unknown.end(), by_position);
 
-  const std::vector<std::string> said = g.mentioned();
+  // Implied propositions: by the mentioned ones ("implies"), by the domain ("always"), and,
+  // when nothing else is grounded, by a set of words ("implied_by") or as the default
+  // ("otherwise").
+  const std::size_t np = lex.propositions.size();
+  std::vector<bool> said(np, false);
+  std::vector<bool> implied(np, false);
+  for (const auto& m : g.mentions) {
+    const auto it = std::find(lex.propositions.begin(), lex.propositions.end(), m.proposition);
+    said[static_cast<std::size_t>(it - lex.propositions.begin())] = true;
+  }
   bool other = false;
-  for (const auto& name : said) {
-    const auto it = std::find(lex.propositions.begin(), lex.propositions.end(), name);
-    if (it != lex.propositions.end() && lex.implied[it - lex.propositions.begin()] != "always") {
-      other = true;
+  for (std::size_t p = 0; p < np; ++p) {
+    if (!said[p]) continue;
+    if (lex.implied[p] != "always") other = true;
+    for (const auto q : lex.implies[p]) implied[q] = true;
+  }
+  for (std::size_t p = 0; p < np; ++p) {
+    if (lex.implied[p] == "always") implied[p] = true;
+  }
+  if (!other) {
+    for (std::size_t p = 0; p < np; ++p) {
+      if (lex.implied_by[p].empty()) continue;
+      const bool all = std::all_of(lex.implied_by[p].begin(), lex.implied_by[p].end(),
+                                   [&](std::uint32_t key) {
+                                     for (std::size_t k = 0; k < n; ++k) {
+                                       if (cand[k].exact == key) return true;
+                                       for (const auto& [id, s] : cand[k].near) {
+                                         if (id == key) return true;
+                                       }
+                                     }
+                                     return false;
+                                   });
+      if (all) {
+        implied[p] = true;
+        other = true;
+      }
     }
   }
-  for (std::size_t p = 0; p < lex.propositions.size(); ++p) {
-    const bool implied = lex.implied[p] == "always" || (lex.implied[p] == "otherwise" && !other);
-    if (implied && std::find(said.begin(), said.end(), lex.propositions[p]) == said.end()) {
-      g.implied.push_back(lex.propositions[p]);
-    }
+  for (std::size_t p = 0; p < np; ++p) {
+    if (lex.implied[p] == "otherwise" && !other) implied[p] = true;
+    if (implied[p] && !said[p]) g.implied.push_back(lex.propositions[p]);
   }
   return g;
 }

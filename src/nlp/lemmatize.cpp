@@ -53,7 +53,11 @@ const std::unordered_map<std::string_view, std::string_view>& irregular() {
       {"labelled", "label"}, {"visiting", "visit"}, {"visited", "visit"}, {"exiting", "exit"},
       {"exited", "exit"},    {"entering", "enter"}, {"entered", "enter"}, {"staying", "stay"},
       {"using", "use"},      {"used", "use"},       {"leaving", "leave"}, {"arriving", "arrive"},
-      {"having", "have"},    {"continuing", "continue"}, {"continued", "continue"},
+      {"having", "have"},    {"ignoring", "ignore"}, {"ignored", "ignore"}, {"exploring", "explore"},
+      {"explored", "explore"}, {"storing", "store"}, {"stored", "store"}, {"excluding", "exclude"},
+      {"excluded", "exclude"}, {"including", "include"}, {"included", "include"},
+      {"scoring", "score"},  {"monitoring", "monitor"}, {"coloring", "color"},
+      {"colouring", "color"}, {"declining", "decline"},    {"continuing", "continue"}, {"continued", "continue"},
   };
   return words;
 }
@@ -84,6 +88,9 @@ std::string restore_stem(std::string stem) {
   }
   const char last = stem.back();
   if (last == 'v' || last == 'c' || last == 'u' || last == 'z') return stem + 'e';
+  if (stem.ends_with("ud") || (stem.ends_with("id") && n >= 5 && stem[n - 3] != 'o')) {
+    return stem + 'e';  // "includ" -> "include", "decid" -> "decide"; "avoid" stays
+  }
   // consonant + "l"/"r" after a consonant: "circl" -> "circle", "handl" -> "handle".
   if (n >= 3 && (last == 'l') && !vowel(stem[n - 2]) && stem[n - 2] != 'l' &&
       stem[n - 2] != 'r') {

@@ -198,6 +198,11 @@ lexicon::lexicon(const domain& d) {
     const proposition& prop = d.propositions[pi];
     propositions.push_back(prop.name);
     implied.push_back(prop.implied);
+    std::vector<std::uint32_t> needed;
+    for (const auto& w : prop.implied_by) {
+      for (const auto& k : word_keys(w)) needed.push_back(id(k));
+    }
+    implied_by.push_back(std::move(needed));
     // A one-letter name ("B") is how formulas write it, not how instructions say it.
     std::vector<std::string> phrases;
     if (prop.name.size() > 1) phrases.push_back(prop.name);
@@ -215,6 +220,15 @@ lexicon::lexicon(const domain& d) {
       }
       add(pi, *compiled, text, false);
     }
+  }
+  for (const auto& prop : d.propositions) {
+    std::vector<std::uint32_t> targets;
+    for (const auto& name : prop.implies) {
+      for (std::uint32_t k = 0; k < d.propositions.size(); ++k) {
+        if (d.propositions[k].name == name) targets.push_back(k);
+      }
+    }
+    implies.push_back(std::move(targets));
   }
   for (const auto& text : d.ignore) {
     if (auto compiled = compile_phrase(text); compiled) add(ignored, *compiled, text, false);

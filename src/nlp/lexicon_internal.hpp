@@ -61,6 +61,8 @@ struct lexicon {
 
   std::vector<std::string> propositions;
   std::vector<std::string> implied;  ///< per proposition: "", "always", "otherwise"
+  std::vector<std::vector<std::uint32_t>> implied_by;  ///< per proposition: key ids, all needed
+  std::vector<std::vector<std::uint32_t>> implies;     ///< per proposition: proposition indices
   std::unordered_map<std::string, std::uint32_t> key_ids;
   std::vector<std::string> keys;
   std::vector<entry> entries;

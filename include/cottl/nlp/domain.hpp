@@ -21,6 +21,11 @@ struct proposition {
   /// When the proposition holds without being mentioned: "" (never), "always" (in every
   /// instruction of the domain), "otherwise" (when no other proposition is grounded).
   std::string implied;
+  /// Implied, when nothing else is grounded, by an instruction that uses all these words
+  /// ("yellow", "blue", "green": the task lists every colour but this one).
+  std::vector<std::string> implied_by;
+  /// Other propositions that hold whenever this one is grounded (the chair is in the red room).
+  std::vector<std::string> implies;
 };
 
 /// A few-shot example. The reasoning fields are optional; prompts use those present.

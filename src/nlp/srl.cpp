@@ -1,0 +1,565 @@
+#include "cottl/nlp/srl.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "srl_lexicon.hpp"
+
+namespace cottl::nlp {
+
+const char* to_string(role r) noexcept {
+  switch (r) {
+    case role::destination: return "destination";
+    case role::path: return "path";
+    case role::source: return "source";
+    case role::avoid: return "avoid";
+    case role::stay: return "stay";
+    case role::theme: return "theme";
+  }
+  return "?";
+}
+
+const char* to_string(link l) noexcept {
+  switch (l) {
+    case link::none: return "none";
+    case link::then: return "then";
+    case link::conj: return "and";
+    case link::disj: return "or";
+    case link::before: return "before";
+    case link::after: return "after";
+    case link::until: return "until";
+    case link::once: return "once";
+    case link::while_: return "while";
+    case link::condition: return "if";
+    case link::whenever: return "whenever";
+    case link::but: return "but";
+  }
+  return "?";
+}
+
+namespace {
+
+using detail::verb_kind;
+
+// Reads one tokenised instruction; all helpers are bounds-checked so that any input is safe.
+class reader {
+ public:
+  reader(const grounding& g) : g_(g), mention_at_(g.tokens.size(), -1) {
+    for (std::size_t k = 0; k < g.mentions.size(); ++k) {
+      for (std::size_t t = g.mentions[k].first; t < g.mentions[k].last && t < size(); ++t) {
+        mention_at_[t] = static_cast<int>(k);
+      }
+    }
+  }
+
+  [[nodiscard]] std::size_t size() const { return g_.tokens.size(); }
+  [[nodiscard]] std::string_view word(std::size_t i) const {
+    return i < size() ? std::string_view(g_.tokens[i].norm) : std::string_view();
+  }
+  [[nodiscard]] int mention(std::size_t i) const { return i < size() ? mention_at_[i] : -1; }
+  [[nodiscard]] detail::verb_entry verb(std::size_t i) const {
+    if (i >= size() || mention_at_[i] >= 0) return {};
+    return detail::lookup_verb(g_.tokens[i]);
+  }
+  // A negator, including the split contraction "don t" / "isn t".
+  [[nodiscard]] bool negator(std::size_t i) const {
+    const std::string_view w = word(i);
+    if (detail::is_negator(w)) return true;
+    if (w == "t" && i > 0) {
+      static const std::array<std::string_view, 12> stems = {
+          "don", "doesn", "didn", "isn", "aren", "won", "can", "wasn", "weren", "shouldn",
+          "mustn", "haven"};
+      return std::find(stems.begin(), stems.end(), word(i - 1)) != stems.end();
+    }
+    // "all but the green ones", "anything but blue"
+    if (w == "but" && i > 0) {
+      const std::string_view p = word(i - 1);
+      return p == "all" || p == "everything" || p == "anything" || p == "any" || p == "every" ||
+             p == "blocks" || p == "cubes" || p == "objects";
+    }
+    if (w == "other" && word(i + 1) == "than") return true;
+    return false;
+  }
+  [[nodiscard]] bool is(std::size_t i, std::string_view w) const { return word(i) == w; }
+
+ private:
+  const grounding& g_;
+  std::vector<int> mention_at_;
+};
+
+bool is_connective(std::string_view w, link& l) {
+  if (w == "then" || w == "next" || w == "afterwards" || w == "afterward" || w == "finally" ||
+      w == "later" || w == "subsequently" || w == "thereafter") {
+    l = link::then;
+  } else if (w == "before") {
+    l = link::before;
+  } else if (w == "after") {
+    l = link::after;
+  } else if (w == "until" || w == "till" || w == "untill" || w == "til") {
+    l = link::until;
+  } else if (w == "once" || w == "when") {
+    l = link::once;
+  } else if (w == "while" || w == "whilst" || w == "meanwhile") {
+    l = link::while_;
+  } else if (w == "if" || w == "unless") {
+    l = link::condition;
+  } else if (w == "whenever") {
+    l = link::whenever;
+  } else if (w == "but" || w == "however" || w == "though" || w == "although") {
+    l = link::but;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Words skipped when looking for the verb that starts a coordinated clause ("and always avoid").
+bool is_clause_prefix(std::string_view w) {
+  static const std::array<std::string_view, 22> words = {
+      "always", "never", "then", "also", "do", "not", "don", "t", "please", "first", "finally",
+      "you", "must", "should", "will", "can", "may", "could", "now", "just", "next", "still"};
+  return std::find(words.begin(), words.end(), w) != words.end();
+}
+
+struct cues {
+  bool neg = false, avoid = false, maintain = false, depart = false, within = false;
+  bool path = false, source = false, only_path = false, always = false, destination_prep = false;
+  verb_kind last_verb = verb_kind::none;
+  bool prep_after_verb = false;
+};
+
+cues read_cues(const reader& r, std::size_t from, std::size_t to) {
+  cues c;
+  for (std::size_t i = from; i < to; ++i) {
+    const std::string_view w = r.word(i);
+    if (r.negator(i)) c.neg = true;
+    if (detail::is_always_adverb(w)) c.always = true;
+    if (w == "never") c.neg = true;
+    const detail::verb_entry v = r.verb(i);
+    const std::string_view next = r.word(i + 1);
+    const bool away = next == "away" || next == "clear" || next == "out" || next == "off";
+    if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
+      c.avoid = true;
+    } else if (v.kind == verb_kind::maintain) {
+      c.maintain = true;
+    } else if (v.kind == verb_kind::depart || w == "outside" ||
+               (w == "out" && next == "of" && !c.avoid)) {
+      c.depart = true;
+    }
+    if (w == "away" && next == "from") c.avoid = true;
+    if (detail::is_within_preposition(w)) c.within = true;
+    if (detail::is_path_preposition(w) || v.kind == verb_kind::traverse ||
+        (w == "by" && next == "way")) {
+      c.path = true;
+      if (i > from && r.is(i - 1, "only")) c.only_path = true;
+    }
+    if (w == "from") c.source = true;
+    if (v.kind != verb_kind::none) {
+      c.last_verb = v.kind;
+      c.prep_after_verb = false;
+    } else if (w == "to" || w == "into" || w == "in" || w == "onto" || w == "inside" ||
+               w == "towards" || w == "toward" || w == "at") {
+      c.prep_after_verb = true;
+      c.destination_prep = true;
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+role_labeller::role_labeller(const domain& d) : grounder_(d) {}
+
+labelling role_labeller::label(std::string_view instruction) const {
+  labelling out;
+  out.ground = grounder_.ground(instruction);
+  const reader r(out.ground);
+  const std::size_t n = r.size();
+  const auto& mentions = out.ground.mentions;
+
+  // 1. Clauses: sentence punctuation, connectives, "and"/"or" before a verb, and a bare verb
+  // right after a mention ("go to the red room go to the blue room").
+  {
+    clause current{.first = 0, .last = 0, .link = link::none, .cue = {}};
+    auto close = [&](std::size_t at, link next_link, std::string cue) {
+      current.last = at;
+      bool has_content = false;
+      for (std::size_t i = current.first; i < at; ++i) {
+        if (!detail::is_punctuation(r.word(i))) has_content = true;
+      }
+      if (has_content) {
+        out.clauses.push_back(current);
+        current = clause{.first = at, .link = next_link, .cue = std::move(cue)};
+        return;
+      }
+      // Nothing but punctuation since the last break: keep the pending connective.
+      const link kept = current.link;
+      std::string kept_cue = current.cue;
+      current = clause{.first = at, .link = next_link, .cue = std::move(cue)};
+      if (kept != link::none && (next_link == link::then || next_link == link::none)) {
+        current.link = kept;
+        current.cue = kept_cue + (current.cue.empty() ? "" : " " + current.cue);
+      }
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      if (r.mention(i) >= 0) continue;
+      const std::string_view w = r.word(i);
+      if (w == "." || w == ";" || w == "!" || w == "?") {
+        close(i, link::then, "");
+        current.first = i + 1;
+        continue;
+      }
+      if (w == ",") {
+        // A list comma ("X, Y and Z") keeps the clause.
+        if (r.mention(i + 1) >= 0 || ((r.is(i + 1, "and") || r.is(i + 1, "or")) &&
+                                      r.mention(i + 2) >= 0)) {
+          continue;
+        }
+        close(i, link::then, "");
+        current.first = i + 1;
+        continue;
+      }
+      link l = link::none;
+      if (is_connective(w, l)) {
+        if (w == "but" && r.negator(i)) continue;
+        if (w == "next" && r.is(i + 1, "to")) continue;
+        if (w == "when" && i > 0 && r.is(i - 1, "then")) continue;
+        // "until after", "and then", "then after": one connective.
+        if (i > current.first && current.cue.size() > 0 && i == current.first + 1) {
+          link cur = current.link;
+          if (cur == link::then || cur == link::conj || cur == link::but) current.link = l;
+          current.cue += " " + std::string(w);
+          continue;
+        }
+        close(i, l, std::string(w));
+        continue;
+      }
+      if (w == "and" || w == "or" || w == "&") {
+        std::size_t j = i + 1;
+        while (j < n && is_clause_prefix(r.word(j)) && r.mention(j) < 0) ++j;
+        const bool then_follows = r.is(i + 1, "then");
+        const verb_kind vk = r.verb(j).kind;
+        if (then_follows) {
+          close(i, link::then, std::string(w) + " then");
+          ++i;
+          continue;
+        }
+        if (vk != verb_kind::none && r.mention(j) < 0) {
+          close(i, w == "or" ? link::disj : link::conj, std::string(w));
+          continue;
+        }
+        continue;
+      }
+      // A bare imperative right after a mention or a moved object starts a new command.
+      if (i > current.first) {
+        const detail::verb_entry v = r.verb(i);
+        const bool base = v.kind != verb_kind::none && detail::base_form(w) == w;
+        const bool after_np = r.mention(i - 1) >= 0 || detail::is_object_noun(r.word(i - 1));
+        if (base && after_np && v.kind != verb_kind::traverse) {
+          close(i, link::then, "");
+          continue;
+        }
+        // "if you reached X you may go to Y": the modal clause starts at "you".
+        if (w == "you" && detail::is_permission_word(r.word(i + 1)) && r.mention(i - 1) >= 0) {
+          close(i, link::then, "");
+          continue;
+        }
+      }
+    }
+    close(n, link::none, "");
+  }
+  if (out.clauses.empty()) out.clauses.push_back(clause{.first = 0, .last = n, .link = link::none, .cue = {}});
+
+  auto clause_of = [&](std::size_t tok) {
+    for (std::size_t c = 0; c < out.clauses.size(); ++c) {
+      if (tok >= out.clauses[c].first && tok < out.clauses[c].last) return c;
+    }
+    return out.clauses.size() - 1;
+  };
+
+  // Clause properties: permission and a trailing "first".
+  for (std::size_t c = 0; c < out.clauses.size(); ++c) {
+    clause& cl = out.clauses[c];
+    bool neg = false;
+    for (std::size_t i = cl.first; i < cl.last; ++i) {
+      if (r.negator(i)) neg = true;
+    }
+    for (std::size_t i = cl.first; i < cl.last; ++i) {
+      const std::string_view w = r.word(i);
+      if (detail::is_permission_word(w) && !r.is(i + 1, "not") && !r.is(i + 1, "t") &&
+          r.mention(i) < 0) {
+        cl.permission = true;
+      }
+      if (w == "first" && !neg && c > 0) {
+        // Not the clause's opening word ("first go to ..." only restates the order).
+        bool opening = true;
+        for (std::size_t j = cl.first; j < i; ++j) {
+          link l;
+          if (!is_connective(r.word(j), l) && !is_clause_prefix(r.word(j)) &&
+              !r.is(j, "and") && !r.is(j, "by") && !detail::is_punctuation(r.word(j))) {
+            opening = false;
+          }
+        }
+        if (!opening) cl.first_marked = true;
+      }
+    }
+  }
+  // "stay there or continue to X" and "... or stay in X" after a permission: options only.
+  for (std::size_t c = 1; c < out.clauses.size(); ++c) {
+    if (out.clauses[c].link != link::disj) continue;
+    clause& prev = out.clauses[c - 1];
+    bool prev_stays_put = false;
+    for (std::size_t i = prev.first; i < prev.last; ++i) {
+      if (r.verb(i).kind == verb_kind::maintain &&
+          (r.is(i + 1, "there") || r.is(i + 1, "put") || r.is(i + 1, "here"))) {
+        prev_stays_put = true;
+      }
+    }
+    if (prev.permission || prev_stays_put) {
+      prev.permission = true;
+      out.clauses[c].permission = true;
+    }
+  }
+  // "or stay there" / "or stay put" inside a clause also makes it optional.
+  for (clause& cl : out.clauses) {
+    for (std::size_t i = cl.first; i + 2 < cl.last + 1 && i + 1 < n; ++i) {
+      if (r.is(i, "or") && r.verb(i + 1).kind == verb_kind::maintain &&
+          (r.is(i + 2, "there") || r.is(i + 2, "put") || r.is(i + 2, "here"))) {
+        cl.permission = true;
+      }
+    }
+  }
+
+  // 2. Predicates.
+  for (std::size_t i = 0; i < n; ++i) {
+    const detail::verb_entry v = r.verb(i);
+    if (v.kind == verb_kind::none) continue;
+    predicate p{.lemma = v.lemma, .frame = v.frame, .token = i, .clause = clause_of(i)};
+    const std::string_view next = r.word(i + 1);
+    if ((v.kind == verb_kind::take || v.kind == verb_kind::motion) && next == "up") {
+      p.lemma += " up";
+    } else if (v.kind == verb_kind::maintain && (next == "away" || next == "clear")) {
+      p.lemma += " " + std::string(next);
+      p.frame = "avoid-52";
+    }
+    for (std::size_t j = i; j > 0 && j + 3 > i; --j) {
+      if (r.mention(j - 1) >= 0) break;
+      if (r.negator(j - 1)) p.negated = true;
+    }
+    out.predicates.push_back(std::move(p));
+  }
+
+  // 3. Roles.
+  std::vector<bool> repeat_clause(out.clauses.size(), false);
+  for (std::size_t c = 0; c < out.clauses.size(); ++c) {
+    const clause& cl = out.clauses[c];
+    for (std::size_t i = cl.first; i < cl.last; ++i) {
+      const std::string_view w = r.word(i);
+      if (detail::is_repeat_word(w) || (w == "over" && r.is(i + 1, "and")) ||
+          (w == "keep" && r.verb(i + 1).kind != verb_kind::none)) {
+        repeat_clause[c] = true;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < mentions.size(); ++k) {
+    const mention& m = mentions[k];
+    const std::size_t c = clause_of(m.first);
+    const clause& cl = out.clauses[c];
+    role_label lab{.text = m.text, .proposition = m.proposition, .first = m.first, .last = m.last,
+                   .clause = c, .score = m.score};
+    std::size_t window = cl.first;
+    const role_label* prev = nullptr;
+    if (!out.roles.empty() && out.roles.back().clause == c) {
+      prev = &out.roles.back();
+      window = std::max(window, prev->last);
+    }
+    // Coordination: only "and", "or", commas, articles between this mention and the previous.
+    bool coordinated = prev != nullptr;
+    bool disjoined = false;
+    for (std::size_t i = window; i < m.first && coordinated; ++i) {
+      const std::string_view w = r.word(i);
+      if (w == "or" || w == "/" || w == "nor") {
+        disjoined = disjoined || w != "nor";
+      } else if (!(w == "and" || w == "," || w == "&" || w == "the" || w == "a" || w == "an" ||
+                   w == "either" || w == "both" || w == "then" || w == "also" || w == "as" ||
+                   w == "well")) {
+        coordinated = false;
+      }
+    }
+    if (coordinated && r.is(window, "then")) coordinated = false;
+    if (coordinated) {
+      lab.role = prev->role;
+      lab.scope = prev->scope;
+      lab.predicate = prev->predicate;
+      lab.coordinated = true;
+      lab.disjoined = disjoined;
+    } else {
+      const cues q = read_cues(r, window, m.first);
+      const cues whole = read_cues(r, cl.first, m.first);
+      const std::string_view after = r.word(m.last);
+      const bool left_alone = after == "alone" || after == "behind" || after == "untouched" ||
+                              after == "on" || after == "where" || after == "out";
+      if (q.neg && q.depart) {
+        lab.role = role::stay;
+      } else if (q.depart) {
+        lab.role = left_alone ? role::avoid : role::source;
+      } else if (q.avoid) {
+        lab.role = role::avoid;
+      } else if (q.neg) {
+        lab.role = role::avoid;
+      } else if (q.maintain || q.within || q.only_path) {
+        lab.role = role::stay;
+      } else if (q.path) {
+        lab.role = role::path;
+      } else if (q.source) {
+        lab.role = role::source;
+      } else if ((q.last_verb == verb_kind::take || q.last_verb == verb_kind::put ||
+                  q.last_verb == verb_kind::carry || q.last_verb == verb_kind::perceive) &&
+                 !q.prep_after_verb) {
+        lab.role = role::theme;
+      } else if (q.last_verb == verb_kind::none && !q.destination_prep &&
+                 (whole.last_verb == verb_kind::take || whole.last_verb == verb_kind::perceive) &&
+                 !whole.prep_after_verb) {
+        lab.role = role::theme;
+      } else {
+        lab.role = role::destination;
+      }
+      if (lab.role == role::avoid || lab.role == role::stay) {
+        if (whole.always) lab.scope = scope::always;
+        // "do not enter X first", "do not first go through X": only until the goal.
+        bool first_word = false, way = false;
+        for (std::size_t i = cl.first; i < cl.last; ++i) {
+          if (r.is(i, "first")) first_word = true;
+          if ((r.is(i, "way") && (r.is(i - 1, "your") || r.is(i - 1, "the"))) ||
+              (r.is(i, "en") && r.is(i + 1, "route"))) {
+            way = true;
+          }
+        }
+        if (first_word || way) lab.scope = scope::until;
+      }
+      for (std::size_t p = 0; p < out.predicates.size(); ++p) {
+        if (out.predicates[p].token >= cl.first && out.predicates[p].token < m.first) {
+          lab.predicate = static_cast<int>(p);
+        }
+      }
+    }
+    lab.repeated = repeat_clause[c];
+    out.roles.push_back(std::move(lab));
+  }
+
+  // Scope from the clauses that follow: "avoid X until Y", "avoid X before reaching Y", and a
+  // later permission to go to X ("if you reached Y you may go to X").
+  for (role_label& lab : out.roles) {
+    if (lab.role != role::avoid && lab.role != role::stay) continue;
+    const std::size_t c = lab.clause;
+    if (c + 1 < out.clauses.size() &&
+        (out.clauses[c + 1].link == link::until ||
+         (out.clauses[c + 1].link == link::before && lab.role == role::avoid))) {
+      lab.scope = scope::until;
+    }
+    if (lab.role != role::avoid) continue;
+    for (const role_label& other : out.roles) {
+      if (other.clause > c && out.clauses[other.clause].permission &&
+          other.proposition == lab.proposition && other.role != role::avoid) {
+        lab.scope = scope::until;
+      }
+    }
+  }
+
+  // Objects of carry and take verbs that are not propositions ("push the chair").
+  for (const predicate& p : out.predicates) {
+    const verb_kind k = detail::lookup_verb(out.ground.tokens[p.token]).kind;
+    if (k != verb_kind::carry && k != verb_kind::take && k != verb_kind::motion &&
+        k != verb_kind::put) {
+      continue;
+    }
+    for (std::size_t i = p.token + 1; i < n && i < p.token + 5; ++i) {
+      if (r.mention(i) >= 0 || r.word(i) == "to" || r.word(i) == "into") break;
+      if (detail::is_object_noun(r.word(i)) && r.word(i) != "it" && r.word(i) != "them") {
+        out.objects.emplace_back(i, std::string(r.word(i)));
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::string labelling::bracketed() const {
+  std::string s;
+  const auto& toks = ground.tokens;
+  std::vector<int> role_at(toks.size(), -1);
+  for (std::size_t k = 0; k < roles.size(); ++k) {
+    for (std::size_t t = roles[k].first; t < roles[k].last && t < toks.size(); ++t) {
+      role_at[t] = static_cast<int>(k);
+    }
+  }
+  std::vector<bool> agent_after(toks.size(), false);
+  std::vector<bool> clause_has_agent(clauses.size(), false);
+  for (const predicate& p : predicates) {
+    if (p.clause < clauses.size() && !clause_has_agent[p.clause] && p.token < toks.size()) {
+      clause_has_agent[p.clause] = true;
+      std::size_t at = p.token;
+      if (p.lemma.find(' ') != std::string::npos && at + 1 < toks.size()) ++at;
+      agent_after[at] = true;
+    }
+  }
+  for (std::size_t i = 0; i < toks.size(); ++i) {
+    if (!s.empty()) s += ' ';
+    if (role_at[i] >= 0) {
+      const role_label& lab = roles[static_cast<std::size_t>(role_at[i])];
+      s += lab.text;
+      s += " [";
+      s += to_string(lab.role);
+      s += ']';
+      i = lab.last - 1;
+      continue;
+    }
+    s += toks[i].text;
+    if (agent_after[i]) s += " [arg0]";
+  }
+  return s;
+}
+
+nlohmann::json labelling::to_json() const {
+  nlohmann::json j;
+  j["propositions"] = ground.propositions();
+  j["roles"] = nlohmann::json::array();
+  for (const role_label& lab : roles) {
+    nlohmann::json o{{"text", lab.text},       {"proposition", lab.proposition},
+                     {"role", to_string(lab.role)}, {"clause", lab.clause}};
+    if (lab.scope == scope::always) o["scope"] = "always";
+    if (lab.scope == scope::until) o["scope"] = "until";
+    if (lab.disjoined) o["or"] = true;
+    if (lab.repeated) o["repeated"] = true;
+    j["roles"].push_back(std::move(o));
+  }
+  j["predicates"] = nlohmann::json::array();
+  for (const predicate& p : predicates) {
+    j["predicates"].push_back(
+        {{"lemma", p.lemma}, {"frame", p.frame}, {"clause", p.clause}, {"negated", p.negated}});
+  }
+  j["clauses"] = nlohmann::json::array();
+  for (const clause& c : clauses) {
+    std::string text;
+    for (std::size_t i = c.first; i < c.last && i < ground.tokens.size(); ++i) {
+      if (!text.empty()) text += ' ';
+      text += ground.tokens[i].text;
+    }
+    nlohmann::json o{{"text", text}, {"link", to_string(c.link)}};
+    if (!c.cue.empty()) o["cue"] = c.cue;
+    if (c.permission) o["permission"] = true;
+    if (c.first_marked) o["first"] = true;
+    j["clauses"].push_back(std::move(o));
+  }
+  j["bracketed"] = bracketed();
+  auto amb = [](const std::vector<ambiguity>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const ambiguity& x : v) a.push_back({{"text", x.text}, {"candidates", x.candidates}});
+    return a;
+  };
+  j["ambiguous"] = amb(ground.ambiguous);
+  j["unknown"] = amb(ground.unknown);
+  return j;
+}
+
+}  // namespace cottl::nlp

@@ -1,0 +1,157 @@
+#include "srl_lexicon.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace cottl::nlp::detail {
+
+namespace {
+
+using set = std::unordered_set<std::string_view>;
+
+// The frame lexicon. Classes follow VerbNet's numbering where a class exists (run-51.3.2 for
+// manner-of-motion verbs, escape-51.1 for directed motion, avoid-52, put-9.1, carry-11.4,
+// push-12, get-13.5.1, search-35.2, exist-47.1, leave-51.2, reach-51.8).
+const std::unordered_map<std::string_view, verb_entry>& verbs() {
+  static const std::unordered_map<std::string_view, verb_entry> table = [] {
+    std::unordered_map<std::string_view, verb_entry> t;
+    auto add = [&t](verb_kind k, const char* frame, std::initializer_list<const char*> lemmas) {
+      for (const char* l : lemmas) t.emplace(l, verb_entry{k, l, frame});
+    };
+    add(verb_kind::motion, "escape-51.1",
+        {"go", "come", "proceed", "head", "advance", "return", "continue", "enter", "goto",
+         "arrive", "get", "end", "finish", "approach", "descend", "ascend", "climb", "rise"});
+    add(verb_kind::motion, "run-51.3.2",
+        {"move", "navigate", "travel", "fly", "walk", "drive", "run", "roll", "hover", "step",
+         "journey", "wander", "float", "glide", "hop", "steer", "make", "land", "relocate"});
+    add(verb_kind::motion, "reach-51.8", {"reach", "visit", "find", "attain", "hit", "seek"});
+    add(verb_kind::traverse, "pass-51.1.2", {"pass", "cross", "traverse", "transit", "touch"});
+    add(verb_kind::take, "get-13.5.1", {"pick", "grab", "collect", "grasp", "gather", "take",
+                                        "retrieve", "fetch", "lift", "obtain", "pickup", "hold"});
+    add(verb_kind::put, "put-9.1", {"put", "place", "drop", "deposit", "insert", "throw",
+                                    "toss", "dump", "store", "release", "set", "stack", "load"});
+    add(verb_kind::carry, "carry-11.4", {"bring", "carry", "deliver", "transport", "haul"});
+    add(verb_kind::carry, "push-12", {"push", "pull", "drag", "shove", "slide"});
+    add(verb_kind::perceive, "search-35.2", {"scan", "search", "look", "locate", "explore",
+                                              "inspect", "survey", "check", "examine"});
+    add(verb_kind::perceive, "see-30.1", {"see", "sense", "detect", "spot", "notice", "watch",
+                                          "observe", "identify"});
+    add(verb_kind::avoid, "avoid-52", {"avoid", "skip", "bypass", "evade", "dodge", "shun",
+                                       "ignore", "omit", "exclude", "circumvent"});
+    add(verb_kind::maintain, "exist-47.1", {"stay", "remain", "wait", "keep", "linger", "stick",
+                                            "dwell", "reside", "patrol", "loiter"});
+    add(verb_kind::depart, "leave-51.2", {"leave", "exit", "depart", "quit", "abandon"});
+    return t;
+  }();
+  return table;
+}
+
+bool in(const set& s, std::string_view w) { return s.contains(w); }
+
+}  // namespace
+
+std::string base_form(std::string_view word) {
+  std::string w(word);
+  auto ends = [&w](std::string_view suffix) {
+    return w.size() > suffix.size() + 2 && w.ends_with(suffix);
+  };
+  const auto& table = verbs();
+  auto known = [&table](const std::string& s) { return table.contains(s); };
+  if (known(w)) return w;
+  for (std::string_view suffix : {"ing", "ed", "es", "s"}) {
+    if (!ends(suffix)) continue;
+    std::string stem = w.substr(0, w.size() - suffix.size());
+    if (known(stem)) return stem;
+    if (known(stem + "e")) return stem + "e";
+    // Doubled final consonant: "stopping" -> "stop", "dropped" -> "drop".
+    if (stem.size() > 2 && stem[stem.size() - 1] == stem[stem.size() - 2] &&
+        known(stem.substr(0, stem.size() - 1))) {
+      return stem.substr(0, stem.size() - 1);
+    }
+    if (suffix == "ed" && stem.ends_with("i") && known(stem.substr(0, stem.size() - 1) + "y")) {
+      return stem.substr(0, stem.size() - 1) + "y";
+    }
+  }
+  // A few irregular forms that instructions use.
+  static const std::unordered_map<std::string_view, std::string_view> irregular = {
+      {"went", "go"},      {"gone", "go"},     {"going", "go"},    {"came", "come"},
+      {"got", "get"},      {"gotten", "get"},  {"left", "leave"},  {"took", "take"},
+      {"taken", "take"},   {"brought", "bring"}, {"flew", "fly"},  {"flown", "fly"},
+      {"found", "find"},   {"ran", "run"},     {"kept", "keep"},   {"held", "hold"},
+      {"seen", "see"},     {"saw", "see"},     {"thrown", "throw"}, {"threw", "throw"},
+      {"made", "make"},    {"heading", "head"}, {"been", "be"}};
+  if (auto it = irregular.find(word); it != irregular.end()) return std::string(it->second);
+  return w;
+}
+
+verb_entry lookup_verb(const token& t) {
+  const auto& table = verbs();
+  for (const std::string* s : {&t.lemma, &t.norm}) {
+    if (auto it = table.find(*s); it != table.end()) return it->second;
+  }
+  if (auto it = table.find(base_form(t.norm)); it != table.end()) return it->second;
+  return {};
+}
+
+bool is_negator(std::string_view w) {
+  static const set s = {"not", "never", "no", "without", "except", "excluding", "excepting",
+                        "non", "nor", "n't", "dont", "don't", "cannot", "nt", "neither",
+                        "besides", "minus", "barring", "save"};
+  return in(s, w);
+}
+
+bool is_path_preposition(std::string_view w) {
+  static const set s = {"through", "via", "thru", "across", "past", "throughout", "thorough",
+                        "trough", "threw", "passing", "touching", "crossing", "traversing"};
+  return in(s, w);
+}
+
+bool is_within_preposition(std::string_view w) {
+  static const set s = {"within", "inside", "confined", "restricted", "limited"};
+  return in(s, w);
+}
+
+bool is_always_adverb(std::string_view w) {
+  static const set s = {"always", "never", "ever", "constantly", "continuously", "throughout",
+                        "permanently", "entirely", "completely", "whole"};
+  return in(s, w);
+}
+
+bool is_repeat_word(std::string_view w) {
+  static const set s = {"repeatedly", "forever", "continually", "infinitely", "indefinitely",
+                        "periodically", "regularly", "patrol", "patrolling", "again"};
+  return in(s, w);
+}
+
+bool is_permission_word(std::string_view w) {
+  static const set s = {"may", "can", "could", "allowed", "permitted", "free", "optionally",
+                        "optional", "ok", "okay", "fine", "welcome"};
+  return in(s, w);
+}
+
+bool is_filler(std::string_view w) {
+  static const set s = {"the", "a", "an", "please", "to", "of", "in", "on", "at", "into",
+                        "onto", "toward", "towards", "this", "that", "these", "those", "some",
+                        "your", "its", "their", "any", "all", "each", "every", "either",
+                        "both", "also", "just", "then", "and", "or", "way", "spot", "area",
+                        "one", "ones", "s", "you", "robot", "drone", "there"};
+  return in(s, w);
+}
+
+bool is_object_noun(std::string_view w) {
+  static const set s = {"chair", "chairs", "object", "objects", "item", "items", "thing",
+                        "things", "block", "blocks", "cube", "cubes", "ball", "balls", "package",
+                        "parcel", "crate", "stool", "toy", "it", "them", "bag"};
+  return in(s, w);
+}
+
+bool is_punctuation(std::string_view w) {
+  return !w.empty() && std::none_of(w.begin(), w.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || (static_cast<unsigned char>(c) & 0x80);
+  });
+}
+
+}  // namespace cottl::nlp::detail
