@@ -219,7 +219,7 @@ std::vector<token> tokenize(std::string_view instruction) {
       while (len == 1 && end < n && instruction[end] == c) ++end;
       token t;
       t.text = std::string(instruction.substr(i, end - i));
-      t.norm = len == 1 ? std::string(1, c) : t.text;
+      t.norm = t.text;
       t.lemma = t.norm;
       t.begin = i;
       t.end = end;
