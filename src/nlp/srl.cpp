@@ -396,9 +396,15 @@ labelling role_labeller::label(std::string_view instruction) const {
     } else {
       const cues q = read_cues(r, window, m.first);
       const cues whole = read_cues(r, cl.first, m.first);
-      const std::string_view after = r.word(m.last);
-      const bool left_alone = after == "alone" || after == "behind" || after == "untouched" ||
-                              after == "on" || after == "where" || after == "out";
+      // "leave X alone / behind / on the table": X is not taken.
+      bool left_alone = false;
+      for (std::size_t i = m.last; i < m.last + 2 && i < cl.last; ++i) {
+        const std::string_view a = r.word(i);
+        if (a == "alone" || a == "behind" || a == "untouched" || a == "on" || a == "where" ||
+            a == "out" || a == "there") {
+          left_alone = true;
+        }
+      }
       if (q.neg && q.depart) {
         lab.role = role::stay;
       } else if (q.depart) {

@@ -1,0 +1,410 @@
+// Composition rules. The chain of thought follows CoT-TL: key propositions and their roles,
+// one subgoal per clause, the relations between subgoals, then the composed formula:
+//   reach                 F a
+//   ordered visits        F ( a & F ( b & F c ) )     ("then", "after", "before", "via", "first")
+//   either / or           F ( a | b )
+//   both / and            F a & F b                   (no order stated)
+//   avoid until           ! a U b                     ("until", "first", "on your way", a later
+//                                                      permission to go there)
+//   avoid                 G ! a & ...                 (or the domain's convention)
+//   stay / maintain       G a
+//   repeatedly            G F a
+//   a domain's recurring task shape: its template with the exception in the slot.
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+#include "cottl/ltl/print.hpp"
+#include "cottl/ltl/rewrite.hpp"
+#include "rules/compose_internal.hpp"
+
+namespace cottl::rules::detail {
+
+namespace {
+
+using ltl::formula;
+using nlp::role;
+
+struct goal {
+  formula f;
+  std::string text;
+  std::size_t clause = 0;
+  role kind = role::destination;
+  bool repeated = false;
+  bool with_previous = false;  ///< visited in any order with the previous goal ("A and B")
+};
+
+struct constraint {
+  std::string name;
+  std::string text;
+  nlp::scope scope = nlp::scope::unmarked;
+  int target = -1;  ///< for until: the goal index it lasts until
+  std::size_t clause = 0;
+};
+
+bool has_frame(const nlp::labelling& l, std::initializer_list<std::string_view> frames) {
+  return std::any_of(l.predicates.begin(), l.predicates.end(), [&](const nlp::predicate& p) {
+    return std::find(frames.begin(), frames.end(), p.frame) != frames.end();
+  });
+}
+
+std::string spot(formula f) { return ltl::to_string(f); }
+
+std::string join_names(const std::vector<std::string>& v, std::string_view sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? std::string(sep) : "") + v[i];
+  return s;
+}
+
+// The clause order: text order, then "after" clauses moved before the clause they follow,
+// an opening "before" clause moved after the next one, and a "... first" clause to the front.
+std::vector<std::size_t> clause_order(const nlp::labelling& l) {
+  std::vector<std::size_t> order;
+  for (std::size_t c = 0; c < l.clauses.size(); ++c) order.push_back(c);
+  auto pos = [&order](std::size_t c) {
+    return static_cast<std::size_t>(std::find(order.begin(), order.end(), c) - order.begin());
+  };
+  for (std::size_t c = 0; c < l.clauses.size(); ++c) {
+    const nlp::clause& cl = l.clauses[c];
+    if (cl.link == nlp::link::after && c > 0) {
+      const std::size_t pc = pos(c), pp = pos(c - 1);
+      if (pc > pp) {
+        order.erase(order.begin() + static_cast<long>(pc));
+        order.insert(order.begin() + static_cast<long>(pp), c);
+      }
+    } else if (cl.link == nlp::link::before && c == 0 && l.clauses.size() > 1) {
+      order.erase(order.begin());
+      order.insert(order.begin() + 1, 0);
+    }
+  }
+  for (std::size_t c = 0; c < l.clauses.size(); ++c) {
+    if (l.clauses[c].first_marked) {
+      order.erase(order.begin() + static_cast<long>(pos(c)));
+      order.insert(order.begin(), c);
+    }
+  }
+  return order;
+}
+
+// A clause whose roles only restate the goal of the permission that follows it
+// ("if you reached the yellow room, you may ...").
+bool restates_condition(const nlp::labelling& l, std::size_t c) {
+  const nlp::link k = l.clauses[c].link;
+  return (k == nlp::link::condition || k == nlp::link::once) && c + 1 < l.clauses.size() &&
+         l.clauses[c + 1].permission;
+}
+
+}  // namespace
+
+plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions& c,
+               const nlp::grounder& g) {
+  plan p;
+  p.confidence = 0.95;
+  std::vector<nlp::role_label> roles = l.roles;
+
+  // Confidence from the grounding.
+  for (const nlp::role_label& r : roles) p.confidence = std::min(p.confidence, 0.95 * r.score);
+  if (!l.ground.ambiguous.empty()) p.confidence *= 0.6;
+  if (!l.ground.unknown.empty()) p.confidence *= 0.7;
+  if (l.predicates.empty()) p.confidence *= 0.8;
+
+  // A carried object that reaches a destination: "push the chair to the blue room" is the
+  // domain's proposition for "chair to the blue room", if it has one.
+  if (!l.objects.empty()) {
+    const auto [obj_token, noun] = l.objects.front();
+    for (nlp::role_label& r : roles) {
+      if (r.first <= obj_token || r.role != role::destination) continue;
+      bool replaced = false;
+      for (const std::string& thing : {noun, std::string("object"), std::string("chair")}) {
+        const nlp::grounding gg = g.ground(thing + " to the " + r.text);
+        if (gg.mentions.size() == 1 && gg.mentions[0].proposition != r.proposition &&
+            gg.mentions[0].first == 0) {
+          p.steps.push_back({.kind = "roles",
+                             .text = "the " + noun + " is moved to " + r.text + ", which is " +
+                                     gg.mentions[0].proposition,
+                             .formula = ""});
+          r.proposition = gg.mentions[0].proposition;
+          replaced = true;
+          break;
+        }
+      }
+      if (replaced) break;
+    }
+  }
+
+  // Step 1: key propositions and their roles.
+  {
+    std::string text;
+    for (const nlp::role_label& r : roles) {
+      if (!text.empty()) text += ", ";
+      const bool optional = l.clauses[r.clause].permission;
+      text += r.text + " (" + r.proposition + ") is ";
+      switch (r.role) {
+        case role::destination: text += "a destination"; break;
+        case role::path: text += "a path to pass through"; break;
+        case role::source: text += "the starting point"; break;
+        case role::avoid: text += "to be avoided"; break;
+        case role::stay: text += "where to stay"; break;
+        case role::theme: text += "the object handled"; break;
+      }
+      if (r.scope == nlp::scope::until) text += " until a goal is reached";
+      if (optional) text += " (optional: a permission, not a goal)";
+    }
+    if (text.empty()) text = "no proposition of the domain is mentioned";
+    p.steps.push_back({.kind = "roles", .text = text, .formula = ""});
+  }
+  if (roles.empty()) {
+    p.failure = error{errc::not_found,
+                      "no proposition of domain '" + d.name + "' is mentioned in the instruction",
+                      "rules"};
+    return p;
+  }
+
+  // A domain's recurring task shape (a template with a slot for the exception).
+  const bool manipulation = has_frame(l, {"get-13.5.1", "put-9.1", "carry-11.4", "push-12",
+                                          "search-35.2", "see-30.1"});
+  const bool has_goal = std::any_of(roles.begin(), roles.end(), [](const nlp::role_label& r) {
+    return r.role == role::destination || r.role == role::path;
+  });
+  if (c.task_template.valid() && (manipulation || !has_goal)) {
+    std::set<std::string> fixed;
+    for (const std::string& ap : ltl::atomic_propositions(c.task_template)) {
+      if (ap != c.task_slot) fixed.insert(ap);
+    }
+    std::vector<std::string> candidates;
+    for (const std::string& n : d.proposition_names()) {
+      if (!fixed.contains(n) && n != c.task_default) candidates.push_back(n);
+    }
+    auto is_candidate = [&](const std::string& n) {
+      return std::find(candidates.begin(), candidates.end(), n) != candidates.end();
+    };
+    std::string slot, why;
+    for (const nlp::role_label& r : roles) {
+      if (r.role == role::avoid && is_candidate(r.proposition)) {
+        slot = r.proposition;
+        why = r.text + " is excepted";
+        break;
+      }
+    }
+    if (slot.empty()) {
+      std::set<std::string> wanted;
+      for (const nlp::role_label& r : roles) {
+        if (r.role != role::avoid && is_candidate(r.proposition)) wanted.insert(r.proposition);
+      }
+      if (wanted.size() >= 2 && wanted.size() + 1 == candidates.size()) {
+        for (const std::string& n : candidates) {
+          if (!wanted.contains(n)) slot = n;
+        }
+        why = "every kind but " + slot + " is named, so " + slot + " is left out";
+      }
+    }
+    if (slot.empty()) {
+      slot = c.task_default;
+      why = "nothing is excepted";
+      if (slot.empty()) {
+        p.failure = error{errc::invalid_input,
+                          "the domain's task template needs an exception and none is stated "
+                          "(set task_default in [conventions])",
+                          "rules"};
+        return p;
+      }
+    }
+    const formula f = ltl::substitute(c.task_template, {{c.task_slot, formula::ap(slot)}});
+    p.steps.push_back({.kind = "subgoal",
+                       .text = "the task follows the domain's template; " + why,
+                       .formula = spot(f)});
+    p.steps.push_back({.kind = "compose", .text = "the task", .formula = spot(f)});
+    p.value = f;
+    return p;
+  }
+
+  // Step 2: subgoals, one per clause, in temporal order.
+  std::vector<goal> goals;
+  std::vector<constraint> avoids, stays;
+  std::vector<std::string> permitted;
+  const std::vector<std::size_t> order = clause_order(l);
+  for (std::size_t ci : order) {
+    const nlp::clause& cl = l.clauses[ci];
+    std::vector<const nlp::role_label*> in_clause;
+    for (const nlp::role_label& r : roles) {
+      if (r.clause == ci) in_clause.push_back(&r);
+    }
+    if (cl.permission) {
+      for (const nlp::role_label* r : in_clause) {
+        if (r->role == role::destination || r->role == role::path) permitted.push_back(r->proposition);
+      }
+      continue;
+    }
+    if (restates_condition(l, ci)) continue;
+    // Within a clause: where it starts, then what it passes, then where it ends.
+    auto rank = [](role k) {
+      return k == role::source ? 0 : k == role::path ? 1 : 2;
+    };
+    std::stable_sort(in_clause.begin(), in_clause.end(),
+                     [&](const nlp::role_label* a, const nlp::role_label* b) {
+                       if (a->coordinated || b->coordinated) return false;
+                       return rank(a->role) < rank(b->role);
+                     });
+    std::string subgoal_text;
+    const std::size_t first_goal = goals.size();
+    for (const nlp::role_label* r : in_clause) {
+      switch (r->role) {
+        case role::avoid:
+          avoids.push_back({r->proposition, r->text, r->scope, -1, ci});
+          break;
+        case role::stay:
+          stays.push_back({r->proposition, r->text, r->scope, -1, ci});
+          break;
+        case role::source:
+          if (r->predicate >= 0 &&
+              l.predicates[static_cast<std::size_t>(r->predicate)].frame == "leave-51.2") {
+            break;  // "leave X": nothing to reach
+          }
+          [[fallthrough]];
+        case role::destination:
+        case role::path:
+        case role::theme: {
+          const formula a = formula::ap(r->proposition);
+          if (r->disjoined && goals.size() > first_goal) {
+            goals.back().f = formula::disj(goals.back().f, a);
+            goals.back().text += " or " + r->text;
+          } else if (r->coordinated && goals.size() > first_goal && r->role == role::destination &&
+                     goals.back().kind == role::destination && !c.ordered_and) {
+            goals.push_back({a, r->text, ci, r->role, r->repeated, true});
+          } else {
+            goals.push_back({a, r->text, ci, r->role, r->repeated, false});
+          }
+          break;
+        }
+      }
+    }
+    for (std::size_t i = first_goal; i < goals.size(); ++i) {
+      subgoal_text += (subgoal_text.empty() ? "" : ", then ");
+      subgoal_text += std::string(goals[i].kind == role::path ? "pass through " : "reach ") +
+                      goals[i].text;
+    }
+    if (!subgoal_text.empty()) {
+      std::vector<formula> fs;
+      for (std::size_t i = first_goal; i < goals.size(); ++i) {
+        fs.push_back(formula::eventually(goals[i].f));
+      }
+      p.steps.push_back({.kind = "subgoal", .text = subgoal_text,
+                         .formula = spot(formula::conj(fs))});
+    }
+  }
+
+  // A conditional permission to go somewhere ("if you reached Y, you may go to X") forbids it
+  // before: avoid X until Y.
+  for (const std::string& x : permitted) {
+    const bool is_goal = std::any_of(goals.begin(), goals.end(), [&](const goal& gl) {
+      return ltl::atomic_propositions(gl.f) == std::vector<std::string>{x};
+    });
+    const bool avoided = std::any_of(avoids.begin(), avoids.end(),
+                                     [&](const constraint& a) { return a.name == x; });
+    if (!is_goal && !avoided && !goals.empty()) {
+      avoids.push_back({x, x, nlp::scope::until, -1, 0});
+    }
+  }
+
+  // Step 3: relations. Until-targets: the goal of the "until" clause that follows, else the
+  // last goal.
+  auto goal_in_clause_after = [&](std::size_t c0) -> int {
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      if (goals[i].clause == c0 + 1) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  std::vector<formula> globals;
+  std::vector<std::string> at_goal;
+  for (constraint& a : avoids) {
+    const bool bounded = a.scope == nlp::scope::until;
+    if (goals.empty()) {
+      globals.push_back(formula::always(formula::neg(formula::ap(a.name))));
+      p.steps.push_back({.kind = "relation", .text = "never go to " + a.text,
+                         .formula = spot(globals.back())});
+      continue;
+    }
+    if (bounded || c.avoid == avoid_reading::until) {
+      int t = goal_in_clause_after(a.clause);
+      if (t < 0) t = static_cast<int>(goals.size()) - 1;
+      a.target = t;
+      const goal& tg = goals[static_cast<std::size_t>(t)];
+      p.steps.push_back(
+          {.kind = "relation",
+           .text = "avoid " + a.text + " until " + tg.text + " is reached",
+           .formula = spot(formula::until(formula::neg(formula::ap(a.name)), tg.f))});
+    } else if (c.avoid == avoid_reading::at_goal) {
+      at_goal.push_back(a.name);
+      p.steps.push_back({.kind = "relation",
+                         .text = a.text + " is avoided where " + goals.back().text +
+                                 " is reached (the domain's convention)",
+                         .formula = spot(formula::eventually(formula::conj(
+                             goals.back().f, formula::neg(formula::ap(a.name)))))});
+    } else {
+      globals.push_back(formula::always(formula::neg(formula::ap(a.name))));
+      p.steps.push_back({.kind = "relation", .text = "always avoid " + a.text,
+                         .formula = spot(globals.back())});
+    }
+  }
+  for (constraint& s : stays) {
+    const int t = goal_in_clause_after(s.clause);
+    if (s.scope == nlp::scope::until && t >= 0) {
+      const formula f = formula::until(formula::ap(s.name), goals[static_cast<std::size_t>(t)].f);
+      globals.push_back(f);
+      p.steps.push_back({.kind = "relation",
+                         .text = "stay in " + s.text + " until " +
+                                 goals[static_cast<std::size_t>(t)].text + " is reached",
+                         .formula = spot(f)});
+    } else {
+      globals.push_back(formula::always(formula::ap(s.name)));
+      p.steps.push_back({.kind = "relation", .text = "stay in " + s.text + " throughout",
+                         .formula = spot(globals.back())});
+    }
+  }
+  if (goals.size() > 1) {
+    std::vector<std::string> names;
+    for (const goal& gl : goals) names.push_back(gl.text);
+    p.steps.push_back({.kind = "relation",
+                       .text = "visit in this order: " + join_names(names, ", then "),
+                       .formula = ""});
+  }
+
+  // Step 4: compose, from the last goal back to the first.
+  formula rest;
+  for (std::size_t k = goals.size(); k-- > 0;) {
+    const goal& gl = goals[k];
+    std::vector<formula> body{gl.f};
+    if (k + 1 == goals.size()) {
+      for (const std::string& n : at_goal) body.push_back(formula::neg(formula::ap(n)));
+    }
+    const bool next_unordered = k + 1 < goals.size() && goals[k + 1].with_previous;
+    if (rest.valid() && !next_unordered) body.push_back(rest);
+    const formula b = formula::conj(body);
+    std::vector<formula> guards;
+    for (const constraint& a : avoids) {
+      if (a.target >= static_cast<int>(k)) guards.push_back(formula::neg(formula::ap(a.name)));
+    }
+    formula step;
+    if (gl.repeated) {
+      step = formula::always(formula::eventually(b));
+    } else if (!guards.empty()) {
+      step = formula::until(formula::conj(guards), b);
+    } else {
+      step = formula::eventually(b);
+    }
+    rest = (rest.valid() && next_unordered) ? formula::conj(step, rest) : step;
+  }
+  std::vector<formula> parts = globals;
+  if (rest.valid()) parts.push_back(rest);
+  if (parts.empty()) {
+    p.failure = error{errc::not_found, "the instruction states no goal and no constraint", "rules"};
+    return p;
+  }
+  p.value = formula::conj(parts);
+  p.steps.push_back({.kind = "compose", .text = "the whole task", .formula = spot(p.value)});
+  return p;
+}
+
+}  // namespace cottl::rules::detail

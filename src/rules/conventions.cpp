@@ -1,0 +1,105 @@
+#include "cottl/rules/conventions.hpp"
+
+#include <algorithm>
+
+#include "cottl/ltl/parse.hpp"
+#include "cottl/ltl/rewrite.hpp"
+
+namespace cottl::rules {
+
+const char* to_string(avoid_reading a) noexcept {
+  switch (a) {
+    case avoid_reading::always: return "always";
+    case avoid_reading::at_goal: return "at_goal";
+    case avoid_reading::until: return "until";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string where(const nlp::domain& d, std::string_view key) {
+  std::string w = d.source.empty() ? d.name : d.source.string();
+  return w + ": [conventions] " + std::string(key);
+}
+
+result<bool> read_bool(const nlp::domain& d, std::string_view key, const std::string& value) {
+  if (value == "true" || value == "yes") return true;
+  if (value == "false" || value == "no") return false;
+  return fail(errc::invalid_input, "expected \"true\" or \"false\", got \"" + value + "\"",
+              where(d, key));
+}
+
+}  // namespace
+
+result<conventions> read_conventions(const nlp::domain& d) {
+  conventions c;
+  static const char* known[] = {"avoid", "ordered_and", "task_template", "task_slot",
+                                "task_default"};
+  for (const auto& [key, value] : d.conventions) {
+    if (std::none_of(std::begin(known), std::end(known),
+                     [&key](const char* k) { return key == k; })) {
+      return fail(errc::invalid_input,
+                  "unknown convention (known: avoid, ordered_and, task_template, task_slot, "
+                  "task_default)",
+                  where(d, key));
+    }
+  }
+  auto get = [&d](std::string_view key) -> const std::string* {
+    auto it = d.conventions.find(std::string(key));
+    return it == d.conventions.end() ? nullptr : &it->second;
+  };
+  if (const std::string* v = get("avoid")) {
+    if (*v == "always") {
+      c.avoid = avoid_reading::always;
+    } else if (*v == "at_goal") {
+      c.avoid = avoid_reading::at_goal;
+    } else if (*v == "until") {
+      c.avoid = avoid_reading::until;
+    } else {
+      return fail(errc::invalid_input,
+                  "expected \"always\", \"at_goal\" or \"until\", got \"" + *v + "\"",
+                  where(d, "avoid"));
+    }
+    c.avoid_origin = "domain";
+  }
+  if (const std::string* v = get("ordered_and")) {
+    COTTL_ASSIGN_OR_RETURN(c.ordered_and, read_bool(d, "ordered_and", *v));
+    c.ordered_and_origin = "domain";
+  }
+  if (const std::string* v = get("task_slot")) c.task_slot = *v;
+  const std::vector<std::string> names = d.proposition_names();
+  if (const std::string* v = get("task_default")) {
+    if (std::find(names.begin(), names.end(), *v) == names.end()) {
+      return fail(errc::invalid_input, "\"" + *v + "\" is not a proposition of the domain",
+                  where(d, "task_default"));
+    }
+    c.task_default = *v;
+  }
+  if (const std::string* v = get("task_template")) {
+    ltl::parse_options options = d.parse_options();
+    options.propositions.push_back(c.task_slot);
+    auto parsed = ltl::parse_formula(*v, options);
+    if (!parsed) {
+      return fail(errc::invalid_input, "the template does not parse: " + parsed.error().what(),
+                  where(d, "task_template"));
+    }
+    const auto aps = ltl::atomic_propositions(*parsed);
+    if (std::find(aps.begin(), aps.end(), c.task_slot) == aps.end()) {
+      return fail(errc::invalid_input,
+                  "the template does not contain the slot \"" + c.task_slot + "\"",
+                  where(d, "task_template"));
+    }
+    for (const std::string& ap : aps) {
+      if (ap != c.task_slot && std::find(names.begin(), names.end(), ap) == names.end()) {
+        return fail(errc::invalid_input, "the template uses \"" + ap +
+                                             "\", which is not a proposition of the domain",
+                    where(d, "task_template"));
+      }
+    }
+    c.task_template = *parsed;
+  }
+  return c;
+}
+
+}  // namespace cottl::rules

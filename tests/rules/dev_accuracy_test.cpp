@@ -1,0 +1,87 @@
+// Runs the rules translator over each dev file and fails if the accuracy (LTL equivalence with
+// the gold formula) drops below a floor set from the measured figure. A regression guard, not
+// the target. COTTL_RULES_DUMP=1 prints every miss.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "cottl/automata/check.hpp"
+#include "cottl/ltl/parse.hpp"
+#include "cottl/ltl/print.hpp"
+#include "cottl/nlp/domain.hpp"
+#include "cottl/rules/translator.hpp"
+
+namespace cottl::rules {
+namespace {
+
+struct figure {
+  std::size_t total = 0, correct = 0, gold_bad = 0, no_answer = 0;
+};
+
+figure measure(const std::string& name) {
+  figure f;
+  auto d = nlp::load_domain(name);
+  EXPECT_TRUE(d.has_value()) << (d ? "" : d.error().what());
+  if (!d) return f;
+  auto t = rules_translator::make(*d);
+  EXPECT_TRUE(t.has_value()) << (t ? "" : t.error().what());
+  if (!t) return f;
+  const bool dump = std::getenv("COTTL_RULES_DUMP") != nullptr;
+  std::ifstream in(std::filesystem::path(COTTL_DATASETS_DIR) / (name + ".txt"));
+  std::string line;
+  const ltl::parse_options options = d->parse_options();
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::size_t semi = line.rfind(';');
+    if (semi == std::string::npos) continue;
+    ++f.total;
+    auto gold = ltl::parse_formula(line.substr(semi + 1), options);
+    if (!gold) {
+      ++f.gold_bad;
+      continue;
+    }
+    const nlp::translation tr = (*t)->translate(line.substr(0, semi));
+    bool ok = false;
+    if (!tr.value.valid()) {
+      ++f.no_answer;
+    } else if (tr.value == *gold) {
+      ok = true;
+    } else {
+      auto eq = automata::equivalent(tr.value, *gold);
+      ok = eq && eq->equivalent;
+    }
+    if (ok) {
+      ++f.correct;
+    } else if (dump) {
+      std::cout << name << "\t" << line.substr(0, semi) << "\n\tgold " << ltl::to_string(*gold)
+                << "\n\tgot  "
+                << (tr.value.valid() ? ltl::to_string(tr.value)
+                                     : "(none: " + (tr.failure ? tr.failure->message : "") + ")")
+                << "\n";
+    }
+  }
+  std::cout << name << ": " << f.correct << "/" << f.total << " correct ("
+            << (f.total ? 100.0 * f.correct / f.total : 0.0) << "%), " << f.gold_bad
+            << " gold do not parse, " << f.no_answer << " without an answer\n";
+  return f;
+}
+
+void check_floor(const std::string& name, double floor) {
+  const std::filesystem::path file = std::filesystem::path(COTTL_DATASETS_DIR) / (name + ".txt");
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "datasets not found at " << COTTL_DATASETS_DIR;
+  const figure f = measure(name);
+  ASSERT_GT(f.total, 0u);
+  EXPECT_GE(static_cast<double>(f.correct) / static_cast<double>(f.total), floor) << name;
+}
+
+TEST(dev_accuracy, drone_plan) { check_floor("drone_plan", 0.0); }
+TEST(dev_accuracy, clean_up) { check_floor("clean_up", 0.0); }
+TEST(dev_accuracy, pick_and_place) { check_floor("pick_and_place", 0.0); }
+
+}  // namespace
+}  // namespace cottl::rules

@@ -1,0 +1,5 @@
+#include "cottl/rules/translator.hpp"
+
+#include <gtest/gtest.h>
+
+TEST(translator, placeholder) { SUCCEED(); }
