@@ -302,7 +302,7 @@ std::string print(formula f, notation style, const std::vector<std::string>& pro
   const parse_options options{
       .notation = style == notation::prefix ? syntax::prefix : syntax::infix,
       .propositions = propositions,
-      .max_depth = f.depth() + 8};
+      .max_depth = 4 * f.depth() + 8};  // a level may print as an operator and two parentheses
   if (const parse_result r = parse(out, options); r && r.value == f) return out;
   return render(f, style, nullptr);
 }

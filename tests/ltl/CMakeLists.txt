@@ -7,3 +7,5 @@ cottl_test(ltl_datasets_test SOURCES datasets_test.cpp DEPS cottl_ltl LABELS dat
 cottl_test(ltl_lasso_test SOURCES lasso_test.cpp DEPS cottl_ltl)
 cottl_test(ltl_rewrite_test SOURCES rewrite_test.cpp DEPS cottl_ltl)
 cottl_test(ltl_random_test SOURCES random_test.cpp DEPS cottl_ltl)
+cottl_test(ltl_cmd_parse_test SOURCES cmd_parse_test.cpp DEPS nlohmann_json::nlohmann_json)
+add_dependencies(ltl_cmd_parse_test cottl)
