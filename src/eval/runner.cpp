@@ -38,7 +38,9 @@ void score(result_row& row, const nlp::translation& answer, ltl::formula gold,
     row.failure = answer.failure ? answer.failure->what() : "the backend gave no formula";
     return;
   }
-  row.prediction = answer.text.empty() ? ltl::print(answer.value, style) : answer.text;
+  // Printed from the formula (not the backend's text), so that equal answers read the same
+  // whether they came from the backend or from the lifted cache.
+  row.prediction = ltl::print(answer.value, style);
   if (answer.value == gold) {
     row.verdict = verdict_correct;
     return;
@@ -238,7 +240,6 @@ result<run_stats> run_evaluation(const dataset& data, const nlp::translator& t,
       }
       row.reasoning = answer->reasoning;
       score(row, *answer, j.item->gold, check, options.style);
-      if (row.cached) row.prediction = ltl::print(answer->value, options.style);
 
       std::optional<cache_hit> seed;
       if (claimed && answer->value) {

@@ -1,1 +1,7 @@
-# eval tests (added below)
+# One test executable per source file of the eval module, and the CLI test (real processes).
+foreach(name dataset error_kind store rate_limit lifted_cache runner summary report scripted
+             progress_bar)
+  cottl_test(eval_${name}_test SOURCES ${name}_test.cpp DEPS cottl_eval)
+endforeach()
+cottl_test(eval_cli_test SOURCES cli_test.cpp DEPS cottl_eval nlohmann_json::nlohmann_json)
+add_dependencies(eval_cli_test cottl)
