@@ -1,0 +1,98 @@
+// The phrase compiler, match keys and the capped edit distance behind typo tolerance.
+
+#include <gtest/gtest.h>
+
+#include "nlp/lexicon_internal.hpp"
+
+namespace {
+
+using namespace cottl::nlp::detail;
+
+TEST(lexicon, edit_distance_table) {
+  EXPECT_EQ(edit_distance("purple", "purple", 2), 0U);
+  EXPECT_EQ(edit_distance("purpel", "purple", 2), 1U);        // transposition
+  EXPECT_EQ(edit_distance("rectanglular", "rectangular", 2), 1U);
+  EXPECT_EQ(edit_distance("yelow", "yellow", 2), 1U);
+  EXPECT_EQ(edit_distance("grene", "green", 2), 1U);          // transposition
+  EXPECT_EQ(edit_distance("grwwn", "green", 2), 2U);          // two substitutions
+  EXPECT_EQ(edit_distance("kitten", "sitting", 5), 3U);
+  EXPECT_EQ(edit_distance("", "abc", 5), 3U);
+  EXPECT_EQ(edit_distance("abcdefgh", "zzzzzzzz", 2), 3U);    // capped: cap + 1
+  EXPECT_EQ(edit_distance("a", "abcdef", 1), 2U);
+}
+
+TEST(lexicon, match_keys) {
+  EXPECT_EQ(match_key("first"), "1st");
+  EXPECT_EQ(match_key("1st"), "1st");
+  EXPECT_EQ(match_key("onest"), "1st");
+  EXPECT_EQ(match_key("threerd"), "3rd");
+  EXPECT_EQ(match_key("twond"), "2nd");
+  EXPECT_EQ(match_key("second"), "2nd");
+  EXPECT_EQ(match_key("room"), "room");
+  EXPECT_EQ(match_key("honest"), "honest");  // not "ho" + "nest"
+  EXPECT_TRUE(numeric_key("12"));
+  EXPECT_TRUE(numeric_key("3rd"));
+  EXPECT_FALSE(numeric_key("r2d2"));
+  EXPECT_FALSE(numeric_key(""));
+  EXPECT_TRUE(function_word("the"));
+  EXPECT_FALSE(function_word("kitchen"));
+}
+
+TEST(lexicon, compile_phrase_forms) {
+  auto plain = compile_phrase("Blue Rooms");
+  ASSERT_TRUE(plain);
+  EXPECT_TRUE(plain->context.empty());
+  ASSERT_EQ(plain->body.size(), 2U);
+  EXPECT_EQ(plain->body[0], slot_words{"blue"});
+  EXPECT_EQ(plain->body[1], slot_words{"room"});
+
+  auto alt = compile_phrase("landmark|marker one");
+  ASSERT_TRUE(alt);
+  EXPECT_EQ(alt->body[0], (slot_words{"landmark", "marker"}));
+  EXPECT_EQ(alt->body[1], slot_words{"1"});
+
+  auto ctx = compile_phrase("except|not ... blue room");
+  ASSERT_TRUE(ctx);
+  ASSERT_EQ(ctx->context.size(), 1U);
+  EXPECT_EQ(ctx->context[0], (slot_words{"except", "not"}));
+  EXPECT_EQ(ctx->body.size(), 2U);
+
+  auto underscored = compile_phrase("red_room");
+  ASSERT_TRUE(underscored);
+  EXPECT_EQ(underscored->body.size(), 2U);
+
+  EXPECT_FALSE(compile_phrase(""));
+  EXPECT_FALSE(compile_phrase("... blue"));
+  EXPECT_FALSE(compile_phrase("not ..."));
+  EXPECT_FALSE(compile_phrase("a ... b ... c"));
+  EXPECT_FALSE(compile_phrase("a|don't"));  // an alternative of two words
+  EXPECT_FALSE(compile_phrase("a||b"));
+}
+
+TEST(lexicon, derived_words_and_users) {
+  auto d = cottl::nlp::parse_domain(R"(name = "t"
+syntax = "infix"
+[[proposition]]
+name = "red_room"
+[[proposition]]
+name = "blue_room"
+[[proposition]]
+name = "landmark_1"
+)",
+                                    "t.toml");
+  ASSERT_TRUE(d) << d.error().what();
+  const lexicon lex(*d);
+  std::size_t derived = 0;
+  for (const auto& e : lex.entries) {
+    if (!e.derived) continue;
+    ++derived;
+    EXPECT_NE(e.phrase, "room");  // shared by two propositions
+    EXPECT_NE(e.phrase, "1");     // a number never stands alone
+  }
+  EXPECT_EQ(derived, 3U);  // red, blue, landmark
+  const auto* room = lex.find("room");
+  ASSERT_NE(room, nullptr);
+  EXPECT_EQ(lex.users[*room].size(), 2U);
+}
+
+}  // namespace
