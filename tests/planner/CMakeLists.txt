@@ -1,3 +1,6 @@
 cottl_test(planner_map_test SOURCES map_test.cpp DEPS cottl_planner)
 cottl_test(planner_product_test SOURCES product_test.cpp DEPS cottl_planner)
 cottl_test(planner_plan_test SOURCES plan_test.cpp DEPS cottl_planner)
+cottl_test(planner_svg_test SOURCES svg_test.cpp DEPS cottl_planner)
+cottl_test(planner_cmd_plan_test SOURCES cmd_plan_test.cpp DEPS nlohmann_json::nlohmann_json)
+add_dependencies(planner_cmd_plan_test cottl)
