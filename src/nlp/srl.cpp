@@ -124,6 +124,7 @@ bool is_clause_prefix(std::string_view w) {
 struct cues {
   bool neg = false, avoid = false, maintain = false, depart = false, within = false;
   bool path = false, source = false, only_path = false, always = false, destination_prep = false;
+  bool only = false;
   verb_kind last_verb = verb_kind::none;
   bool prep_after_verb = false;
 };
@@ -148,6 +149,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     }
     if (w == "away" && next == "from") c.avoid = true;
     if (detail::is_within_preposition(w)) c.within = true;
+    if (w == "only") c.only = true;
+    if (c.only && (w == "in" || w == "on" || w == "inside")) c.within = true;
     if (detail::is_path_preposition(w) || v.kind == verb_kind::traverse ||
         (w == "by" && next == "way")) {
       c.path = true;
@@ -290,7 +293,7 @@ labelling role_labeller::label(std::string_view instruction) const {
           r.mention(i) < 0) {
         cl.permission = true;
       }
-      if (w == "first" && !neg && c > 0) {
+      if (w == "first" && r.mention(i) < 0 && !neg && c > 0) {
         // Not the clause's opening word ("first go to ..." only restates the order).
         bool opening = true;
         for (std::size_t j = cl.first; j < i; ++j) {
@@ -308,10 +311,10 @@ labelling role_labeller::label(std::string_view instruction) const {
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
     if (out.clauses[c].link != link::disj) continue;
     clause& prev = out.clauses[c - 1];
+    // A choice between staying and going on is an option, not an obligation.
     bool prev_stays_put = false;
     for (std::size_t i = prev.first; i < prev.last; ++i) {
-      if (r.verb(i).kind == verb_kind::maintain &&
-          (r.is(i + 1, "there") || r.is(i + 1, "put") || r.is(i + 1, "here"))) {
+      if (r.verb(i).kind == verb_kind::maintain && !r.is(i + 1, "away") && !r.is(i + 1, "clear")) {
         prev_stays_put = true;
       }
     }
@@ -405,7 +408,17 @@ labelling role_labeller::label(std::string_view instruction) const {
           left_alone = true;
         }
       }
-      if (q.neg && q.depart) {
+      // A negation inside the mention itself (a domain phrase such as "except ... red").
+      bool inner_neg = false;
+      for (std::size_t i = m.first; i + 1 < m.last; ++i) {
+        if (r.negator(i) || r.verb(i).kind == verb_kind::avoid ||
+            detail::is_negator(out.ground.tokens[i].norm)) {
+          inner_neg = true;
+        }
+      }
+      if (inner_neg) {
+        lab.role = role::avoid;
+      } else if (q.neg && q.depart) {
         lab.role = role::stay;
       } else if (q.depart) {
         lab.role = left_alone ? role::avoid : role::source;
@@ -430,12 +443,13 @@ labelling role_labeller::label(std::string_view instruction) const {
       } else {
         lab.role = role::destination;
       }
+      if (lab.role == role::avoid) lab.route = q.path;
       if (lab.role == role::avoid || lab.role == role::stay) {
         if (whole.always) lab.scope = scope::always;
         // "do not enter X first", "do not first go through X": only until the goal.
         bool first_word = false, way = false;
         for (std::size_t i = cl.first; i < cl.last; ++i) {
-          if (r.is(i, "first")) first_word = true;
+          if (r.is(i, "first") && r.mention(i) < 0) first_word = true;
           if ((r.is(i, "way") && (r.is(i - 1, "your") || r.is(i - 1, "the"))) ||
               (r.is(i, "en") && r.is(i + 1, "route"))) {
             way = true;
@@ -451,6 +465,26 @@ labelling role_labeller::label(std::string_view instruction) const {
     }
     lab.repeated = repeat_clause[c];
     out.roles.push_back(std::move(lab));
+  }
+
+  // "avoid going to Y through X": Y is still the goal, the route through X is what is avoided.
+  for (std::size_t k = 0; k + 1 < out.roles.size(); ++k) {
+    role_label& a = out.roles[k];
+    role_label& b = out.roles[k + 1];
+    if (a.role == role::avoid && !a.coordinated && !a.route && b.role == role::path &&
+        b.clause == a.clause && !b.coordinated) {
+      bool verb_between = false;
+      for (std::size_t i = a.last; i < b.first; ++i) {
+        if (r.verb(i).kind != verb_kind::none) verb_between = true;
+      }
+      if (!verb_between) {
+        a.role = role::destination;
+        b.role = role::avoid;
+        b.route = true;
+        b.scope = scope::until;
+        a.scope = scope::unmarked;
+      }
+    }
   }
 
   // Scope from the clauses that follow: "avoid X until Y", "avoid X before reaching Y", and a
@@ -537,6 +571,7 @@ nlohmann::json labelling::to_json() const {
     if (lab.scope == scope::until) o["scope"] = "until";
     if (lab.disjoined) o["or"] = true;
     if (lab.repeated) o["repeated"] = true;
+    if (lab.route) o["route"] = true;
     j["roles"].push_back(std::move(o));
   }
   j["predicates"] = nlohmann::json::array();

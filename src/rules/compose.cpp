@@ -40,6 +40,7 @@ struct constraint {
   std::string name;
   std::string text;
   nlp::scope scope = nlp::scope::unmarked;
+  bool route = false;
   int target = -1;  ///< for until: the goal index it lasts until
   std::size_t clause = 0;
 };
@@ -77,6 +78,27 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
     } else if (cl.link == nlp::link::before && c == 0 && l.clauses.size() > 1) {
       order.erase(order.begin());
       order.insert(order.begin() + 1, 0);
+    }
+  }
+  // ", travelling through X" after a motion: a waypoint of that motion, so it comes first.
+  for (std::size_t c = 1; c < l.clauses.size(); ++c) {
+    if (!l.clauses[c].cue.empty() || l.clauses[c].link != nlp::link::then) continue;
+    bool only_paths = false, prev_goal = false;
+    for (const nlp::role_label& r : l.roles) {
+      if (r.clause == c) {
+        if (r.role != role::path) {
+          only_paths = false;
+          break;
+        }
+        only_paths = true;
+      }
+    }
+    for (const nlp::role_label& r : l.roles) {
+      if (r.clause == c - 1 && r.role == role::destination) prev_goal = true;
+    }
+    if (only_paths && prev_goal) {
+      const std::size_t pc = pos(c), pp = pos(c - 1);
+      if (pc == pp + 1) std::swap(order[pc], order[pp]);
     }
   }
   for (std::size_t c = 0; c < l.clauses.size(); ++c) {
@@ -155,7 +177,9 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     if (text.empty()) text = "no proposition of the domain is mentioned";
     p.steps.push_back({.kind = "roles", .text = text, .formula = ""});
   }
-  if (roles.empty()) {
+  const bool manipulation = has_frame(l, {"get-13.5.1", "put-9.1", "carry-11.4", "push-12",
+                                          "search-35.2", "see-30.1"});
+  if (roles.empty() && !(c.task_template.valid() && (manipulation || !l.ground.implied.empty()))) {
     p.failure = error{errc::not_found,
                       "no proposition of domain '" + d.name + "' is mentioned in the instruction",
                       "rules"};
@@ -163,8 +187,6 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
   }
 
   // A domain's recurring task shape (a template with a slot for the exception).
-  const bool manipulation = has_frame(l, {"get-13.5.1", "put-9.1", "carry-11.4", "push-12",
-                                          "search-35.2", "see-30.1"});
   const bool has_goal = std::any_of(roles.begin(), roles.end(), [](const nlp::role_label& r) {
     return r.role == role::destination || r.role == role::path;
   });
@@ -198,6 +220,16 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
           if (!wanted.contains(n)) slot = n;
         }
         why = "every kind but " + slot + " is named, so " + slot + " is left out";
+      }
+    }
+    if (slot.empty()) {
+      // The domain's grounding may imply the exception ("every colour but red is named").
+      for (const std::string& n : l.ground.implied) {
+        if (is_candidate(n)) {
+          slot = n;
+          why = n + " is implied by what the instruction names";
+          break;
+        }
       }
     }
     if (slot.empty()) {
@@ -252,10 +284,10 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     for (const nlp::role_label* r : in_clause) {
       switch (r->role) {
         case role::avoid:
-          avoids.push_back({r->proposition, r->text, r->scope, -1, ci});
+          avoids.push_back({r->proposition, r->text, r->scope, r->route, -1, ci});
           break;
         case role::stay:
-          stays.push_back({r->proposition, r->text, r->scope, -1, ci});
+          stays.push_back({r->proposition, r->text, r->scope, false, -1, ci});
           break;
         case role::source:
           if (r->predicate >= 0 &&
@@ -304,7 +336,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     const bool avoided = std::any_of(avoids.begin(), avoids.end(),
                                      [&](const constraint& a) { return a.name == x; });
     if (!is_goal && !avoided && !goals.empty()) {
-      avoids.push_back({x, x, nlp::scope::until, -1, 0});
+      avoids.push_back({x, x, nlp::scope::until, false, -1, 0});
     }
   }
 
@@ -320,13 +352,14 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
   std::vector<std::string> at_goal;
   for (constraint& a : avoids) {
     const bool bounded = a.scope == nlp::scope::until;
+    const avoid_reading reading = a.route ? c.avoid_route : c.avoid;
     if (goals.empty()) {
       globals.push_back(formula::always(formula::neg(formula::ap(a.name))));
       p.steps.push_back({.kind = "relation", .text = "never go to " + a.text,
                          .formula = spot(globals.back())});
       continue;
     }
-    if (bounded || c.avoid == avoid_reading::until) {
+    if (bounded || reading == avoid_reading::until) {
       int t = goal_in_clause_after(a.clause);
       if (t < 0) t = static_cast<int>(goals.size()) - 1;
       a.target = t;
@@ -335,7 +368,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
           {.kind = "relation",
            .text = "avoid " + a.text + " until " + tg.text + " is reached",
            .formula = spot(formula::until(formula::neg(formula::ap(a.name)), tg.f))});
-    } else if (c.avoid == avoid_reading::at_goal) {
+    } else if (reading == avoid_reading::at_goal) {
       at_goal.push_back(a.name);
       p.steps.push_back({.kind = "relation",
                          .text = a.text + " is avoided where " + goals.back().text +

@@ -34,13 +34,13 @@ result<bool> read_bool(const nlp::domain& d, std::string_view key, const std::st
 
 result<conventions> read_conventions(const nlp::domain& d) {
   conventions c;
-  static const char* known[] = {"avoid", "ordered_and", "task_template", "task_slot",
+  static const char* known[] = {"avoid", "avoid_route", "ordered_and", "task_template", "task_slot",
                                 "task_default"};
   for (const auto& [key, value] : d.conventions) {
     if (std::none_of(std::begin(known), std::end(known),
                      [&key](const char* k) { return key == k; })) {
       return fail(errc::invalid_input,
-                  "unknown convention (known: avoid, ordered_and, task_template, task_slot, "
+                  "unknown convention (known: avoid, avoid_route, ordered_and, task_template, task_slot, "
                   "task_default)",
                   where(d, key));
     }
@@ -49,19 +49,28 @@ result<conventions> read_conventions(const nlp::domain& d) {
     auto it = d.conventions.find(std::string(key));
     return it == d.conventions.end() ? nullptr : &it->second;
   };
-  if (const std::string* v = get("avoid")) {
+  for (const char* key : {"avoid", "avoid_route"}) {
+    const std::string* v = get(key);
+    if (v == nullptr) continue;
+    avoid_reading a = avoid_reading::always;
     if (*v == "always") {
-      c.avoid = avoid_reading::always;
+      a = avoid_reading::always;
     } else if (*v == "at_goal") {
-      c.avoid = avoid_reading::at_goal;
+      a = avoid_reading::at_goal;
     } else if (*v == "until") {
-      c.avoid = avoid_reading::until;
+      a = avoid_reading::until;
     } else {
       return fail(errc::invalid_input,
                   "expected \"always\", \"at_goal\" or \"until\", got \"" + *v + "\"",
-                  where(d, "avoid"));
+                  where(d, key));
     }
-    c.avoid_origin = "domain";
+    if (std::string_view(key) == "avoid") {
+      c.avoid = a;
+      c.avoid_origin = "domain";
+    } else {
+      c.avoid_route = a;
+      c.avoid_route_origin = "domain";
+    }
   }
   if (const std::string* v = get("ordered_and")) {
     COTTL_ASSIGN_OR_RETURN(c.ordered_and, read_bool(d, "ordered_and", *v));

@@ -78,6 +78,7 @@ struct role_label {
   bool disjoined = false;   ///< joined by "or"
   nlp::scope scope = scope::unmarked;
   bool repeated = false;    ///< "again and again", "repeatedly", "keep visiting", "patrol"
+  bool route = false;       ///< an avoided route: "without going through X", "avoid passing X"
   double score = 1.0;       ///< the grounder's match score
 };
 

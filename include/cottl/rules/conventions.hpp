@@ -23,6 +23,9 @@ enum class avoid_reading : unsigned char {
 
 struct conventions {
   avoid_reading avoid = avoid_reading::always;  ///< key `avoid`
+  /// Key `avoid_route`: an avoided route ("without going through X") next to a goal.
+  /// Default `until`: X is avoided on the way, until the goal is reached.
+  avoid_reading avoid_route = avoid_reading::until;
   /// Key `ordered_and`: "visit A and B" visits them in the order written (default: any order).
   bool ordered_and = false;
   /// Key `task_template`: the domain's recurring task shape, in the domain's syntax, with the
@@ -33,6 +36,7 @@ struct conventions {
   std::string task_default;        ///< key `task_default`: the slot when nothing is excepted
   /// Where each setting came from: "default", "domain" or "examples".
   std::string avoid_origin = "default";
+  std::string avoid_route_origin = "default";
   std::string ordered_and_origin = "default";
 };
 
