@@ -124,7 +124,7 @@ bool is_clause_prefix(std::string_view w) {
 struct cues {
   bool neg = false, avoid = false, maintain = false, depart = false, within = false;
   bool path = false, source = false, only_path = false, always = false, destination_prep = false;
-  bool only = false;
+  bool only = false, route = false, away = false;
   verb_kind last_verb = verb_kind::none;
   bool prep_after_verb = false;
 };
@@ -157,6 +157,19 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       if (i > from && r.is(i - 1, "only")) c.only_path = true;
     }
     if (w == "from") c.source = true;
+    // "by (first) visiting X": the means of a motion is a waypoint.
+    if (w == "by") {
+      std::size_t j = i + 1;
+      if (r.is(j, "first")) ++j;
+      const verb_kind k = r.verb(j).kind;
+      if (k == verb_kind::motion || k == verb_kind::traverse) c.path = true;
+    }
+    if (detail::is_path_preposition(w) ||
+        (v.kind == verb_kind::traverse && std::string_view(v.lemma) != "touch")) {
+      c.route = true;
+    }
+    if (w == "way" && i > from && (r.is(i - 1, "your") || r.is(i - 1, "the"))) c.route = true;
+    if (w == "away" && c.last_verb != verb_kind::maintain) c.away = true;
     if (v.kind != verb_kind::none) {
       c.last_verb = v.kind;
       c.prep_after_verb = false;
@@ -226,6 +239,10 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (is_connective(w, l)) {
         if (w == "but" && r.negator(i)) continue;
         if (w == "next" && r.is(i + 1, "to")) continue;
+        if (w == "then" && i > 0 && (detail::is_permission_word(r.word(i - 1)) ||
+                                     r.is(i - 1, "you"))) {
+          continue;
+        }
         if (w == "when" && i > 0 && r.is(i - 1, "then")) continue;
         // "until after", "and then", "then after": one connective.
         if (i > current.first && current.cue.size() > 0 && i == current.first + 1) {
@@ -293,17 +310,11 @@ labelling role_labeller::label(std::string_view instruction) const {
           r.mention(i) < 0) {
         cl.permission = true;
       }
-      if (w == "first" && r.mention(i) < 0 && !neg && c > 0) {
-        // Not the clause's opening word ("first go to ..." only restates the order).
-        bool opening = true;
-        for (std::size_t j = cl.first; j < i; ++j) {
-          link l;
-          if (!is_connective(r.word(j), l) && !is_clause_prefix(r.word(j)) &&
-              !r.is(j, "and") && !r.is(j, "by") && !detail::is_punctuation(r.word(j))) {
-            opening = false;
-          }
-        }
-        if (!opening) cl.first_marked = true;
+      // "..., but first go to X", "... X first": this clause comes before the others. (In the
+      // opening clause "first" only restates the order; "by first visiting X" is a waypoint.)
+      if (w == "first" && r.mention(i) < 0 && !neg && c > 0 && !r.is(i - 1, "by") &&
+          !r.is(i - 1, "at")) {
+        cl.first_marked = true;
       }
     }
   }
@@ -418,7 +429,7 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       if (inner_neg) {
         lab.role = role::avoid;
-      } else if (q.neg && q.depart) {
+      } else if (q.neg && (q.depart || q.away)) {
         lab.role = role::stay;
       } else if (q.depart) {
         lab.role = left_alone ? role::avoid : role::source;
@@ -426,7 +437,7 @@ labelling role_labeller::label(std::string_view instruction) const {
         lab.role = role::avoid;
       } else if (q.neg) {
         lab.role = role::avoid;
-      } else if (q.maintain || q.within || q.only_path) {
+      } else if (q.maintain || q.within) {
         lab.role = role::stay;
       } else if (q.path) {
         lab.role = role::path;
@@ -443,7 +454,8 @@ labelling role_labeller::label(std::string_view instruction) const {
       } else {
         lab.role = role::destination;
       }
-      if (lab.role == role::avoid) lab.route = q.path;
+      if (lab.role == role::avoid) lab.route = q.route || whole.route;
+      lab.only = q.only_path;
       if (lab.role == role::avoid || lab.role == role::stay) {
         if (whole.always) lab.scope = scope::always;
         // "do not enter X first", "do not first go through X": only until the goal.
@@ -455,7 +467,8 @@ labelling role_labeller::label(std::string_view instruction) const {
             way = true;
           }
         }
-        if (first_word || way) lab.scope = scope::until;
+        if (first_word) lab.scope = scope::until;
+        if (way && lab.role == role::avoid) lab.route = true;
       }
       for (std::size_t p = 0; p < out.predicates.size(); ++p) {
         if (out.predicates[p].token >= cl.first && out.predicates[p].token < m.first) {
@@ -572,6 +585,7 @@ nlohmann::json labelling::to_json() const {
     if (lab.disjoined) o["or"] = true;
     if (lab.repeated) o["repeated"] = true;
     if (lab.route) o["route"] = true;
+    if (lab.only) o["only"] = true;
     j["roles"].push_back(std::move(o));
   }
   j["predicates"] = nlohmann::json::array();

@@ -82,7 +82,10 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
   }
   // ", travelling through X" after a motion: a waypoint of that motion, so it comes first.
   for (std::size_t c = 1; c < l.clauses.size(); ++c) {
-    if (!l.clauses[c].cue.empty() || l.clauses[c].link != nlp::link::then) continue;
+    const nlp::link k = l.clauses[c].link;
+    const bool loose = (k == nlp::link::then && l.clauses[c].cue.empty()) ||
+                       k == nlp::link::while_ || k == nlp::link::conj || k == nlp::link::but;
+    if (!loose) continue;
     bool only_paths = false, prev_goal = false;
     for (const nlp::role_label& r : l.roles) {
       if (r.clause == c) {
@@ -153,6 +156,44 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
         }
       }
       if (replaced) break;
+    }
+  }
+
+  // Regions (exactly one holds at a time): "only through a region" is staying in it.
+  auto is_region = [&c](const std::string& n) {
+    return std::find(c.regions.begin(), c.regions.end(), n) != c.regions.end();
+  };
+  for (nlp::role_label& r : roles) {
+    if (r.role == role::path && r.only && is_region(r.proposition)) r.role = role::stay;
+  }
+  // Avoiding every region but one is staying in that one.
+  if (c.regions.size() >= 2) {
+    std::set<std::string> avoided;
+    for (const nlp::role_label& r : roles) {
+      if (r.role == role::avoid && r.scope != nlp::scope::until && is_region(r.proposition)) {
+        avoided.insert(r.proposition);
+      }
+    }
+    if (avoided.size() + 1 == c.regions.size()) {
+      std::string rest;
+      for (const std::string& n : c.regions) {
+        if (!avoided.contains(n)) rest = n;
+      }
+      bool placed = false;
+      for (nlp::role_label& r : roles) {
+        if (r.role == role::avoid && avoided.contains(r.proposition)) {
+          if (!placed) {
+            r.proposition = rest;
+            r.role = role::stay;
+            r.coordinated = false;
+            r.text = "the only region not avoided (" + rest + ")";
+            placed = true;
+          } else {
+            r.role = role::stay;  // the same stay, said again
+            r.proposition = rest;
+          }
+        }
+      }
     }
   }
 
@@ -274,11 +315,22 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     auto rank = [](role k) {
       return k == role::source ? 0 : k == role::path ? 1 : 2;
     };
-    std::stable_sort(in_clause.begin(), in_clause.end(),
-                     [&](const nlp::role_label* a, const nlp::role_label* b) {
-                       if (a->coordinated || b->coordinated) return false;
-                       return rank(a->role) < rank(b->role);
-                     });
+    // Sort groups (a role and the roles coordinated with it) by the rank of their head.
+    {
+      std::vector<std::vector<const nlp::role_label*>> groups;
+      for (const nlp::role_label* r : in_clause) {
+        if (r->coordinated && !groups.empty()) {
+          groups.back().push_back(r);
+        } else {
+          groups.push_back({r});
+        }
+      }
+      std::stable_sort(groups.begin(), groups.end(), [&](const auto& a, const auto& b) {
+        return rank(a.front()->role) < rank(b.front()->role);
+      });
+      in_clause.clear();
+      for (const auto& gr : groups) in_clause.insert(in_clause.end(), gr.begin(), gr.end());
+    }
     std::string subgoal_text;
     const std::size_t first_goal = goals.size();
     for (const nlp::role_label* r : in_clause) {
@@ -290,8 +342,8 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
           stays.push_back({r->proposition, r->text, r->scope, false, -1, ci});
           break;
         case role::source:
-          if (r->predicate >= 0 &&
-              l.predicates[static_cast<std::size_t>(r->predicate)].frame == "leave-51.2") {
+          if (!c.source_visited || (r->predicate >= 0 &&
+              l.predicates[static_cast<std::size_t>(r->predicate)].frame == "leave-51.2")) {
             break;  // "leave X": nothing to reach
           }
           [[fallthrough]];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cottl/base/text.hpp"
 #include "cottl/ltl/parse.hpp"
 #include "cottl/ltl/rewrite.hpp"
 
@@ -34,13 +35,13 @@ result<bool> read_bool(const nlp::domain& d, std::string_view key, const std::st
 
 result<conventions> read_conventions(const nlp::domain& d) {
   conventions c;
-  static const char* known[] = {"avoid", "avoid_route", "ordered_and", "task_template", "task_slot",
+  static const char* known[] = {"avoid", "avoid_route", "source", "regions", "ordered_and", "task_template", "task_slot",
                                 "task_default"};
   for (const auto& [key, value] : d.conventions) {
     if (std::none_of(std::begin(known), std::end(known),
                      [&key](const char* k) { return key == k; })) {
       return fail(errc::invalid_input,
-                  "unknown convention (known: avoid, avoid_route, ordered_and, task_template, task_slot, "
+                  "unknown convention (known: avoid, avoid_route, source, regions, ordered_and, task_template, task_slot, "
                   "task_default)",
                   where(d, key));
     }
@@ -78,6 +79,24 @@ result<conventions> read_conventions(const nlp::domain& d) {
   }
   if (const std::string* v = get("task_slot")) c.task_slot = *v;
   const std::vector<std::string> names = d.proposition_names();
+  if (const std::string* v = get("source")) {
+    if (*v != "visit" && *v != "ignore") {
+      return fail(errc::invalid_input, "expected \"visit\" or \"ignore\", got \"" + *v + "\"",
+                  where(d, "source"));
+    }
+    c.source_visited = *v == "visit";
+  }
+  if (const std::string* v = get("regions")) {
+    for (std::string_view w : split(*v, ' ')) {
+      if (w.empty()) continue;
+      if (std::find(names.begin(), names.end(), w) == names.end()) {
+        return fail(errc::invalid_input,
+                    "\"" + std::string(w) + "\" is not a proposition of the domain",
+                    where(d, "regions"));
+      }
+      c.regions.emplace_back(w);
+    }
+  }
   if (const std::string* v = get("task_default")) {
     if (std::find(names.begin(), names.end(), *v) == names.end()) {
       return fail(errc::invalid_input, "\"" + *v + "\" is not a proposition of the domain",

@@ -79,6 +79,7 @@ struct role_label {
   nlp::scope scope = scope::unmarked;
   bool repeated = false;    ///< "again and again", "repeatedly", "keep visiting", "patrol"
   bool route = false;       ///< an avoided route: "without going through X", "avoid passing X"
+  bool only = false;        ///< "only through X", "only via X"
   double score = 1.0;       ///< the grounder's match score
 };
 

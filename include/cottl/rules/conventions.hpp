@@ -4,6 +4,7 @@
 // `[[example]]` pairs. The defaults are the semantically natural readings.
 
 #include <string>
+#include <vector>
 
 #include "cottl/base/error.hpp"
 #include "cottl/ltl/formula.hpp"
@@ -26,6 +27,13 @@ struct conventions {
   /// Key `avoid_route`: an avoided route ("without going through X") next to a goal.
   /// Default `until`: X is avoided on the way, until the goal is reached.
   avoid_reading avoid_route = avoid_reading::until;
+  /// Key `source`: "visit" (default: "from X to Y" is at X, then at Y) or "ignore" (the start
+  /// is where the agent already is and is not part of the formula).
+  bool source_visited = true;
+  /// Key `regions`: propositions (space-separated) of which exactly one holds at any time
+  /// (the floors of a building). Passing "only through" a region means staying in it, and
+  /// avoiding all regions but one means staying in that one.
+  std::vector<std::string> regions;
   /// Key `ordered_and`: "visit A and B" visits them in the order written (default: any order).
   bool ordered_and = false;
   /// Key `task_template`: the domain's recurring task shape, in the domain's syntax, with the
