@@ -355,7 +355,8 @@ grounding grounder::ground(std::string_view instruction) const {
     if (props.size() < 2 || detail::function_word(keys[k]) || detail::numeric_key(keys[k])) continue;
     auto content = [&](std::size_t at) {
       return at < n && !used[at] && !tokens[at].punct && !detail::function_word(keys[at]) &&
-             cand[at].exact == UINT32_MAX && cand[at].near.empty();
+             !detail::near_function_word(keys[at]) && cand[at].exact == UINT32_MAX &&
+             cand[at].near.empty();
     };
     std::size_t first = k;
     std::size_t last = k + 1;

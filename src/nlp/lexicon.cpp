@@ -54,6 +54,13 @@ const std::unordered_set<std::string_view>& function_words() {
       "scan", "look", "locate", "avoiding", "going", "run", "land", "hover", "circle",
       "ignore", "skip", "choose", "select", "want", "need", "like", "try", "see", "hit",
       "explore", "patrol", "deliver", "fetch", "retrieve", "transport", "locate", "being",
+      "change", "switch", "climb", "descend", "ascend", "enter", "walk", "step", "pass",
+      // generic adjectives: they describe a place without naming one ("the small room")
+      "small", "smaller", "large", "larger", "big", "bigger", "little", "huge", "tiny",
+      "rectangular", "round", "circular", "nearby", "nearest", "closest", "far", "farthest",
+      "adjacent", "empty", "whole", "entire", "certain", "particular", "specific", "new", "old",
+      "different", "main", "final", "last", "previous", "following", "current", "correct",
+      "right", "left", "wrong", "opposite", "separate", "single", "colored", "coloured",
   };
   return words;
 }
@@ -80,6 +87,15 @@ std::string match_key(std::string_view lemma) {
 }
 
 bool function_word(std::string_view key) { return function_words().contains(key); }
+
+bool near_function_word(std::string_view key) {
+  if (key.size() < 5) return false;
+  const std::size_t cap = key.size() >= 8 ? 2 : 1;
+  for (const std::string_view w : function_words()) {
+    if (w.size() >= 5 && edit_distance(key, w, cap) <= cap) return true;
+  }
+  return false;
+}
 
 bool numeric_key(std::string_view key) {
   if (key.empty() || key[0] < '0' || key[0] > '9') return false;

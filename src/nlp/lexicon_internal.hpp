@@ -34,6 +34,10 @@ struct phrase_pattern {
 /// Words that never start, end or fuzzily match a mention on their own ("the", "go", "to").
 [[nodiscard]] bool function_word(std::string_view key);
 
+/// A misspelt function word ("rectanglular" for "rectangular"), by the same length-scaled
+/// edit distance as the typo tolerance; never true for words under five letters.
+[[nodiscard]] bool near_function_word(std::string_view key);
+
 /// True for "1", "12", "1st", "3rd".
 [[nodiscard]] bool numeric_key(std::string_view key);
 

@@ -1,6 +1,7 @@
 // Tokenisation of noisy instructions: the data has "do n't", "don t", "dont", stray
 // punctuation, capitals, slashes between alternatives and the odd UTF-8 quote or dash.
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <string_view>
@@ -179,6 +180,18 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     const std::size_t split = end - (norm == "cannot" ? 3 : 2);
     out.push_back(make_word(instruction, begin, split, std::string(it->second)));
     out.push_back(make_word(instruction, split, end, "not"));
+    return;
+  }
+  // "one st floor", "3 rd floor": an ordinal suffix written apart joins its number.
+  if ((norm == "st" || norm == "nd" || norm == "rd" || norm == "th") && !out.empty() &&
+      !out.back().punct && !out.back().norm.empty() &&
+      std::all_of(out.back().norm.begin(), out.back().norm.end(),
+                  [](char ch) { return ch >= '0' && ch <= '9'; })) {
+    token& number = out.back();
+    number.norm += norm;
+    number.lemma = lemmatize(number.norm);
+    number.text = std::string(instruction.substr(number.begin, end - number.begin));
+    number.end = end;
     return;
   }
   while (norm.size() > 1 && norm.back() == '\'') {

@@ -64,6 +64,8 @@ INSTANTIATE_TEST_SUITE_P(
         ground_case{"drone_plan", "visit the purpel room then the yelow room",
                     "purple_room yellow_room"},
         ground_case{"drone_plan", "end up on the onest floor", "first_floor"},
+        ground_case{"drone_plan", "go to the one st floor after the 3 rd floor",
+                    "first_floor third_floor"},
         ground_case{"drone_plan", "never touch the first or third floor",
                     "first_floor third_floor"},
         ground_case{"drone_plan", "reach landmark one or two", "landmark_1 landmark_2"},
@@ -167,6 +169,13 @@ TEST(ground, unknown_and_ambiguous_places_are_reported) {
   ASSERT_EQ(g.ambiguous.size(), 1U);
   EXPECT_EQ(g.ambiguous[0].text, "room");
   EXPECT_EQ(g.ambiguous[0].candidates.size(), 6U);
+
+  // Generic adjectives and verbs (even misspelt) describe no place: ambiguous, not unknown.
+  const grounding s = builtin("clean_up").ground("go into the small rectanglular room");
+  EXPECT_TRUE(s.unknown.empty());
+  ASSERT_EQ(s.ambiguous.size(), 1U);
+  EXPECT_EQ(s.ambiguous[0].text, "room");
+  EXPECT_TRUE(builtin("drone_plan").ground("go there without changing floors").unknown.empty());
 
   const grounding h = builtin("drone_plan").ground("go to landmark 7 or another floor");
   ASSERT_EQ(h.unknown.size(), 1U);
