@@ -51,8 +51,8 @@ std::string last_user(const received& r) {
 
 /// First request: three answers, two of them broken; re-prompts are answered by what the
 /// checker complained about.
-reply script(const received& r, std::size_t index) {
-  if (index == 0) {
+reply script(const received& r, std::size_t) {
+  if (r.body["messages"].size() == 2) {  // a first request, not a re-prompt
     return reply{.body = completion_body(
                      {"Reasoning: red first, blue after.\nFinal formula: F ( red_room & F ( blue_room ) )",
                       "Final formula: F ( red_room & ",  // unparseable
@@ -239,7 +239,8 @@ TEST(CotTl, ReplayReproducesARecordedRunExactly) {
   EXPECT_EQ(t->name(), "replay");
   for (std::size_t i = 0; i < instructions.size(); ++i)
     EXPECT_EQ(as_json(t->translate(instructions[i])).dump(2), live[i].dump(2));
-  EXPECT_TRUE(live[0]["failure"].get<std::string>().empty());
+  for (const auto& l : live) EXPECT_TRUE(l["failure"].get<std::string>().empty()) << l.dump();
+  EXPECT_DOUBLE_EQ(live[0]["confidence"].get<double>(), 2.0 / 3.0);
   std::filesystem::remove(file);
 }
 

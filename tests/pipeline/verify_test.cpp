@@ -40,7 +40,7 @@ TEST(Verify, RejectsWithMessagesForTheModel) {
     EXPECT_NE(got.message.find(r.says), std::string::npos) << got.message;
   }
   // Unknown propositions name the allowed ones.
-  EXPECT_NE(check_answer(d, "F kitchen").message.find("use only blue_room, green_room, red_room"),
+  EXPECT_NE(check_answer(d, "F kitchen").message.find("use only red_room, blue_room, green_room"),
             std::string::npos);
 }
 
