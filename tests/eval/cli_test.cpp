@@ -3,6 +3,7 @@
 // 'instruction;formula' table) and --delay-ms N (a sleep before every translator call), so that
 // a run lasts long enough to be killed with SIGKILL part-way through.
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
