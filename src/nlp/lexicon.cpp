@@ -65,6 +65,25 @@ const std::unordered_set<std::string_view>& function_words() {
   return words;
 }
 
+// "RedRoom" -> "Red Room", "landmark1" -> "landmark 1": names written as one word in formulas.
+std::string split_name(std::string_view name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if (i > 0) {
+      const char p = name[i - 1];
+      const bool lower_upper = (p >= 'a' && p <= 'z') && (c >= 'A' && c <= 'Z');
+      const bool alpha_digit = ((p >= 'a' && p <= 'z') || (p >= 'A' && p <= 'Z')) && (c >= '0' && c <= '9');
+      const bool digit_alpha = (p >= '0' && p <= '9') && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) &&
+                               !(name.substr(i, 2) == "st" || name.substr(i, 2) == "nd" ||
+                                 name.substr(i, 2) == "rd" || name.substr(i, 2) == "th");
+      if (lower_upper || alpha_digit || digit_alpha) out += ' ';
+    }
+    out += c;
+  }
+  return out;
+}
+
 std::vector<std::string> word_keys(std::string_view text) {
   std::vector<std::string> out;
   for (const token& t : tokenize(text)) {
@@ -221,7 +240,10 @@ lexicon::lexicon(const domain& d) {
     implied_by.push_back(std::move(needed));
     // A one-letter name ("B") is how formulas write it, not how instructions say it.
     std::vector<std::string> phrases;
-    if (prop.name.size() > 1) phrases.push_back(prop.name);
+    if (prop.name.size() > 1) {
+      phrases.push_back(prop.name);
+      if (const std::string split = split_name(prop.name); split != prop.name) phrases.push_back(split);
+    }
     phrases.insert(phrases.end(), prop.phrases.begin(), prop.phrases.end());
     for (const auto& text : phrases) {
       auto compiled = compile_phrase(text);

@@ -160,6 +160,22 @@ name = "south_gate"
   EXPECT_EQ(joined(h.ambiguous[0].candidates), "north_gate north_tower");
 }
 
+TEST(ground, names_written_as_one_word_are_split) {
+  auto d = cottl::nlp::parse_domain(R"(name = "camel"
+syntax = "infix"
+[[proposition]]
+name = "KitchenArea"
+[[proposition]]
+name = "dock2"
+)",
+                                    "camel.toml");
+  ASSERT_TRUE(d) << d.error().what();
+  const grounder g(*d);
+  EXPECT_EQ(joined(g.ground("leave the kitchen area for dock two").propositions()),
+            "KitchenArea dock2");
+  EXPECT_EQ(joined(g.ground("KitchenArea then dock2").propositions()), "KitchenArea dock2");
+}
+
 TEST(ground, unknown_and_ambiguous_places_are_reported) {
   const grounding g = builtin("drone_plan").ground("go to the black room, then to the room");
   EXPECT_TRUE(g.mentions.empty());
