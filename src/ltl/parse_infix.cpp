@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "ltl/parse_internal.hpp"
@@ -234,6 +235,10 @@ class parser {
 
   bool close(operand& o, std::size_t column) {
     if (o.open != op::tt) {
+      if (o.parts.size() > 64) {  // long chains repeat operands: drop them before the sort
+        std::unordered_set<formula> seen;
+        std::erase_if(o.parts, [&](formula f) { return !seen.insert(f).second; });
+      }
       o.value = formula::nary(o.open, std::move(o.parts));
       o.open = op::tt;
       o.parts.clear();
