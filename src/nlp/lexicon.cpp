@@ -61,6 +61,9 @@ const std::unordered_set<std::string_view>& function_words() {
       "adjacent", "empty", "whole", "entire", "certain", "particular", "specific", "new", "old",
       "different", "main", "final", "last", "previous", "following", "current", "correct",
       "right", "left", "wrong", "opposite", "separate", "single", "colored", "coloured",
+      // positions: "on top of", "in front of" name no place alone
+      "front", "top", "bottom", "side", "middle", "center", "edge", "upper", "lower", "inner",
+      "outer", "highest", "lowest", "ground",
   };
   return words;
 }
