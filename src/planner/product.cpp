@@ -1,6 +1,8 @@
 #include "cottl/planner/product.hpp"
 
 #include <algorithm>
+#include <array>
+#include <span>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -69,16 +71,26 @@ result<product> build_product(const map& m, const automata::tgba& a, const searc
       if (m.regions[r].propositions.contains(a.aps[i])) valuation[r] |= std::uint64_t{1} << i;
     }
   }
+  // A flat index while it is small enough (the common case), a hash map beyond.
+  const std::uint64_t keys = std::uint64_t(m.regions.size()) * q_count;
+  const bool flat = keys <= (std::uint64_t{1} << 26);
+  std::vector<std::uint32_t> flat_index(flat ? keys : 0, none);
   std::unordered_map<std::uint64_t, std::uint32_t> index;
   product p;
   auto intern = [&](std::uint32_t r, std::uint32_t q) -> std::uint32_t {
     const std::uint64_t key = std::uint64_t(r) * q_count + q;
-    const auto [it, inserted] = index.try_emplace(key, static_cast<std::uint32_t>(p.size()));
-    if (inserted) {
+    std::uint32_t* slot = nullptr;
+    if (flat) {
+      slot = &flat_index[key];
+    } else {
+      slot = &index.try_emplace(key, none).first->second;
+    }
+    if (*slot == none) {
+      *slot = static_cast<std::uint32_t>(p.size());
       p.region.push_back(r);
       p.state.push_back(q);
     }
-    return it->second;
+    return *slot;
   };
   intern(m.start, a.initial);
   for (std::uint32_t s = 0; s < p.size(); ++s) {
@@ -309,11 +321,67 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
       }
     }
   }
-  auto cycle_bound = [&](std::uint32_t s) {
-    weight bound{};
-    for (unsigned j = 0; j < sets; ++j) bound = max_of(bound, to_set[j][s] + from_set[j][s]);
-    return bound;
+  // between[i][j]: the cheapest way from the end of an edge of set i through an edge of set j
+  // (zero when one edge is in both). A loop that meets the sets first in the order
+  // π1, π2, ..., πk costs at least to_set[π1] + between[π1][π2] + ... + from_set[πk]; the
+  // minimum over orders is a lower bound that sees the tour between the sets, not only the
+  // farthest one.
+  std::vector<std::vector<weight>> between(sets, std::vector<weight>(sets, infinite));
+  for (std::uint32_t s = 0; s < n; ++s) {
+    for (std::uint32_t i = p.first[s]; i < p.first[s + 1]; ++i) {
+      const pedge& e = p.edges[i];
+      if (!inside(s, e)) continue;
+      for (unsigned x = 0; x < sets; ++x) {
+        if (!in_set(e, x)) continue;
+        for (unsigned y = 0; y < sets; ++y) {
+          const weight w = in_set(e, y) ? weight{} : to_set[y][e.dst];
+          if (w < between[x][y]) between[x][y] = w;
+        }
+      }
+    }
+  }
+  // Sets that hold on most edges (an until already met, say) would make every tour look free
+  // (any edge reaches them); ordering only the rare sets keeps the bound valid and tight.
+  std::vector<std::size_t> set_edges(sets, 0);
+  std::size_t inside_edges = 0;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    for (std::uint32_t i = p.first[s]; i < p.first[s + 1]; ++i) {
+      if (!inside(s, p.edges[i])) continue;
+      ++inside_edges;
+      for (unsigned j = 0; j < sets; ++j) set_edges[j] += in_set(p.edges[i], j) ? 1 : 0;
+    }
+  }
+  std::uint32_t rare = 0;
+  for (unsigned j = 0; j < sets && j < 32; ++j) {
+    if (set_edges[j] * 2 <= inside_edges) rare |= 1u << j;
+  }
+  const bool orders = sets <= 6;
+  // The cheapest order through the sets in `missing`, from state s, ending back at `back`.
+  auto tour_bound = [&](std::uint32_t s, std::uint32_t back, std::uint32_t missing) {
+    weight single{};
+    for (unsigned j = 0; j < sets; ++j) {
+      if ((missing >> j) & 1u) single = max_of(single, to_set[j][s] + from_set[j][back]);
+    }
+    std::array<unsigned, 32> slots{};
+    std::size_t count = 0;
+    for (unsigned j = 0; j < sets; ++j) {
+      if (((missing & rare) >> j) & 1u) slots[count++] = j;
+    }
+    if (!orders || count <= 1) return single;
+    const std::span<unsigned> order(slots.data(), count);
+    weight cheapest = infinite;
+    do {
+      weight w = to_set[order.front()][s];
+      for (std::size_t i = 0; i + 1 < order.size() && !is_infinite(w); ++i) {
+        w = w + between[order[i]][order[i + 1]];
+      }
+      w = w + from_set[order.back()][back];
+      if (w < cheapest) cheapest = w;
+    } while (std::next_permutation(order.begin(), order.end()));
+    return max_of(single, cheapest);
   };
+  const std::uint32_t every_set = sets >= 32 ? ~0u : (1u << sets) - 1u;
+  auto cycle_bound = [&](std::uint32_t s) { return tour_bound(s, s, every_set); };
 
   std::vector<std::pair<weight, std::uint32_t>> entries;
   for (std::uint32_t s = 0; s < n; ++s) {
@@ -329,17 +397,27 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
   std::uint32_t best_entry = none;
   std::vector<std::uint32_t> best_cycle;
   const std::uint64_t masks = std::uint64_t(all) + 1;
+  if (n * masks > o.bounds.max_states * std::uint64_t{64}) {
+    return fail(errc::limit_exceeded, "the loop search needs more than " +
+                                          std::to_string(o.bounds.max_states * 64) +
+                                          " (state, acceptance) pairs");
+  }
+  std::vector<weight> seen_dist(n * masks);
+  std::vector<std::uint64_t> seen_parent(n * masks);
+  std::vector<std::uint32_t> seen_stamp(n * masks, 0);
+  std::uint32_t stamp = 0;
   for (const auto& [key, entry] : entries) {
     if (best <= key) break;
     ++answer.stats.cycle_searches;
     // A partial loop of weight w cannot beat the best plan once dist + w >= best.
     auto over = [&](weight w) { return !is_infinite(best) && !(dist[entry] + w < best); };
     // Dijkstra over (state, mask of acceptance sets met) from `entry` back to (entry, all).
-    std::unordered_map<std::uint64_t, std::pair<weight, std::uint64_t>> seen;  // -> (dist, parent)
+    ++stamp;
     min_queue queue;
     const std::uint64_t origin = std::numeric_limits<std::uint64_t>::max();
     const std::uint64_t goal = entry * masks + all;
     auto remaining = [&](std::uint32_t s, std::uint32_t mask) {
+      // The cheap per-set bound here (this runs for every relaxed pair); orders at the entries.
       weight h{};
       for (unsigned j = 0; j < a.acc_sets; ++j) {
         if (((mask >> j) & 1u) == 0) h = max_of(h, to_set[j][s] + from_set[j][entry]);
@@ -350,11 +428,10 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
     auto relax = [&](std::uint64_t from, std::uint32_t s, std::uint32_t mask, weight w) {
       if (over(w + remaining(s, mask))) return;
       const std::uint64_t k = s * masks + mask;
-      auto [it, inserted] = seen.try_emplace(k, w, from);
-      if (!inserted) {
-        if (!(w < it->second.first)) return;
-        it->second = {w, from};
-      }
+      if (seen_stamp[k] == stamp && !(w < seen_dist[k])) return;
+      seen_stamp[k] = stamp;
+      seen_dist[k] = w;
+      seen_parent[k] = from;
       queue.push({w, k});
     };
     for (std::uint32_t i = p.first[entry]; i < p.first[entry + 1]; ++i) {
@@ -365,7 +442,7 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
     while (!queue.empty()) {
       const auto [w, k] = queue.top();
       queue.pop();
-      if (seen.at(k).first < w) continue;
+      if (seen_dist[k] < w) continue;
       if (over(w)) break;
       if (clock.passed()) return timed_out();
       ++answer.stats.cycle_states;
@@ -381,12 +458,12 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
       }
     }
     if (!reached) continue;
-    const weight total = dist[entry] + seen.at(goal).first;
+    const weight total = dist[entry] + seen_dist[goal];
     if (!(total < best)) continue;
     best = total;
     best_entry = entry;
     best_cycle.clear();
-    for (std::uint64_t k = seen.at(goal).second; k != origin; k = seen.at(k).second) {
+    for (std::uint64_t k = seen_parent[goal]; k != origin; k = seen_parent[k]) {
       best_cycle.push_back(static_cast<std::uint32_t>(k / masks));
     }
     best_cycle.push_back(entry);

@@ -118,6 +118,38 @@ point border(point c, point to, double pad = 0) {
   return {c.x + dx * t, c.y + dy * t};
 }
 
+// Whether the straight line between two region centres crosses a third region's box.
+bool obstructed(const std::vector<point>& at, std::size_t from, std::size_t to) {
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    if (k == from || k == to) continue;
+    for (int i = 1; i < 40; ++i) {
+      const double t = i / 40.0;
+      const double x = at[from].x + (at[to].x - at[from].x) * t;
+      const double y = at[from].y + (at[to].y - at[from].y) * t;
+      if (std::abs(x - at[k].x) < box_w / 2 + 4 && std::abs(y - at[k].y) < box_h / 2 + 4) return true;
+    }
+  }
+  return false;
+}
+
+// The control point of the curve drawn for a move: the midpoint, or, when the straight line
+// would cross other regions, a point beside it (always on the same side for a pair of regions).
+point base_control(const std::vector<point>& at, std::uint32_t from, std::uint32_t to, double lift) {
+  const std::uint32_t lo = std::min(from, to), hi = std::max(from, to);
+  point mid{(at[lo].x + at[hi].x) / 2, (at[lo].y + at[hi].y) / 2};
+  if (!obstructed(at, lo, hi)) return mid;
+  const double dx = at[hi].x - at[lo].x, dy = at[hi].y - at[lo].y, len = std::hypot(dx, dy);
+  point nrm{-dy / len, dx / len};
+  if (nrm.y > 0 || (nrm.y == 0 && nrm.x > 0)) nrm = {-nrm.x, -nrm.y};  // upwards / leftwards
+  return {mid.x + nrm.x * lift, mid.y + nrm.y * lift};
+}
+
+std::string trimmed(double v) {
+  std::string t = num(v);
+  if (t.ends_with(".0")) t.resize(t.size() - 2);
+  return t;
+}
+
 }  // namespace
 
 std::string render_svg(const map& m, const lasso_plan* p, const svg_options& o) {
@@ -159,7 +191,7 @@ std::string render_svg(const map& m, const lasso_plan* p, const svg_options& o) 
     << esc(title) << "</text>\n";
   if (p != nullptr) {
     std::string sub = p->exists ? "plan: " + std::to_string(p->steps.size()) + " steps, then a loop of " +
-                                      std::to_string(p->loop.size()) + " — cost " + num(p->cost)
+                                      std::to_string(p->loop.size()) + " — cost " + trimmed(p->cost)
                                 : "no plan: " + p->reason;
     s << "<text x=\"20\" y=\"58\" font-size=\"14\" fill=\"" << (p->exists ? "#444" : "#b00020")
       << "\">" << esc(sub) << "</text>\n";
@@ -193,17 +225,18 @@ std::string render_svg(const map& m, const lasso_plan* p, const svg_options& o) 
     const auto key = std::minmax(mv.from, mv.to);
     if (drawn.contains({key.first, key.second}) && !mv.directed) continue;
     drawn[{key.first, key.second}]++;
-    const point a = border(at[mv.from], at[mv.to]), b = border(at[mv.to], at[mv.from]);
-    s << "<line x1=\"" << num(a.x) << "\" y1=\"" << num(a.y) << "\" x2=\"" << num(b.x)
-      << "\" y2=\"" << num(b.y) << "\" stroke=\"#9a9a9a\" stroke-width=\"2\""
+    const point ctrl = base_control(at, mv.from, mv.to, o.cell_y * 0.55);
+    const point a = border(at[mv.from], ctrl), b = border(at[mv.to], ctrl);
+    s << "<path d=\"M" << num(a.x) << ',' << num(a.y) << " Q" << num(ctrl.x) << ',' << num(ctrl.y)
+      << ' ' << num(b.x) << ',' << num(b.y) << "\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"2\""
       << (mv.directed ? " marker-end=\"url(#arrow-move)\"" : "") << "/>\n";
     if (mv.cost != 1.0) {
-      const point mid{(a.x + b.x) / 2, (a.y + b.y) / 2};
+      // The curve's midpoint: halfway between the chord's midpoint and the control point.
+      const point mid{((a.x + b.x) / 2 + ctrl.x) / 2, ((a.y + b.y) / 2 + ctrl.y) / 2};
       s << "<rect x=\"" << num(mid.x - 13) << "\" y=\"" << num(mid.y - 10)
         << "\" width=\"26\" height=\"17\" rx=\"4\" fill=\"white\" stroke=\"#bbb\"/>"
         << "<text x=\"" << num(mid.x) << "\" y=\"" << num(mid.y + 3) << "\" font-size=\"11\" "
-        << "text-anchor=\"middle\" fill=\"#666\">" << num(mv.cost).substr(0, num(mv.cost).size() - (num(mv.cost).ends_with(".0") ? 2 : 0))
-        << "</text>\n";
+        << "text-anchor=\"middle\" fill=\"#666\">" << trimmed(mv.cost) << "</text>\n";
     }
   }
 
@@ -260,7 +293,8 @@ std::string render_svg(const map& m, const lasso_plan* p, const svg_options& o) 
       const double dx = b0.x - a0.x, dy = b0.y - a0.y, len = std::hypot(dx, dy);
       const double bend = 16 + 9 * again;
       const point nrm{-dy / len, dx / len};
-      const point ctrl{(a0.x + b0.x) / 2 + nrm.x * bend, (a0.y + b0.y) / 2 + nrm.y * bend};
+      const point base = base_control(at, from, to, o.cell_y * 0.55);
+      const point ctrl{base.x + nrm.x * bend, base.y + nrm.y * bend};
       const point a = border(a0, ctrl, 2), b = border(b0, ctrl, 4);
       s << "<path d=\"M" << num(a.x) << ',' << num(a.y) << " Q" << num(ctrl.x) << ',' << num(ctrl.y)
         << ' ' << num(b.x) << ',' << num(b.y) << "\" fill=\"none\" stroke=\"" << colour
