@@ -43,7 +43,7 @@ result<std::optional<ltl::lasso>> model_in(detail::tableau& t, formula root) {
 
 result<std::optional<ltl::lasso>> model_of_normalized(formula root, const limits& bounds) {
   if (root.is(ltl::op::ff)) return std::optional<ltl::lasso>{};
-  COTTL_ASSIGN_OR_RETURN(detail::tableau t, detail::tableau::make({root}, bounds));
+  COTTL_ASSIGN_OR_RETURN(detail::tableau t, detail::tableau::make({root}, bounds, true));
   return model_in(t, root);
 }
 
@@ -76,7 +76,7 @@ result<equivalence> equivalent(formula f, formula g, const limits& bounds) {
   // f & !g, then !f & g, sharing one tableau (and its memoized expansions).
   const formula left = detail::normalize(formula::conj(nf, detail::normalize(g, true)));
   const formula right = detail::normalize(formula::conj(detail::normalize(f, true), ng));
-  COTTL_ASSIGN_OR_RETURN(detail::tableau t, detail::tableau::make({left, right}, bounds));
+  COTTL_ASSIGN_OR_RETURN(detail::tableau t, detail::tableau::make({left, right}, bounds, true));
   COTTL_ASSIGN_OR_RETURN(auto l, model_in(t, left));
   if (l) return equivalence{false, std::move(l), true};
   COTTL_ASSIGN_OR_RETURN(auto r, model_in(t, right));

@@ -26,7 +26,8 @@ std::vector<formula> merge_next(const std::vector<formula>& a, const std::vector
   return out;
 }
 
-std::vector<term> product(const std::vector<term>& x, const std::vector<term>& y) {
+std::vector<term> product(const std::vector<term>& x, const std::vector<term>& y,
+                          bool ignore_labels) {
   std::vector<term> out;
   out.reserve(x.size() * y.size());
   for (const term& a : x) {
@@ -36,7 +37,7 @@ std::vector<term> product(const std::vector<term>& x, const std::vector<term>& y
       out.push_back(term{c, merge_next(a.next, b.next), a.postponed | b.postponed});
     }
   }
-  reduce(out);
+  reduce(out, ignore_labels);
   return out;
 }
 
@@ -59,20 +60,41 @@ bool weaker(const cube& a, const cube& b) noexcept {
 }
 
 // Reduces one group of terms that share their successor.
-void reduce_group(std::vector<term*>& group) {
+void reduce_group(std::vector<term*>& group, bool ignore_labels) {
+  if (ignore_labels) {
+    // Keep the terms whose postponement set is minimal (one per set).
+    std::stable_sort(group.begin(), group.end(), [](const term* a, const term* b) {
+      return std::popcount(a->postponed) < std::popcount(b->postponed);
+    });
+    std::vector<term*> kept;
+    for (term* t : group) {
+      bool dominated = false;
+      for (const term* k : kept) {
+        if ((k->postponed & ~t->postponed) == 0) {
+          dominated = true;
+          break;
+        }
+      }
+      if (!dominated) kept.push_back(t);
+    }
+    group = std::move(kept);
+    return;
+  }
+  std::vector<bool> removed(group.size(), false);
   bool changed = true;
   while (changed) {
     changed = false;
     for (std::size_t i = 0; i < group.size(); ++i) {
+      if (removed[i]) continue;
       for (std::size_t j = 0; j < group.size(); ++j) {
-        if (i == j) continue;
+        if (i == j || removed[j]) continue;
         term& a = *group[i];
-        term& b = *group[j];
+        const term& b = *group[j];
         // a dominates b: b can be dropped.
         if (weaker(a.label, b.label) && (a.postponed & ~b.postponed) == 0) {
-          group.erase(group.begin() + static_cast<std::ptrdiff_t>(j));
+          removed[j] = true;
           changed = true;
-          goto next_round;
+          continue;
         }
         // c&x and c&!x with the same postponements: c.
         if (a.postponed == b.postponed) {
@@ -81,20 +103,23 @@ void reduce_group(std::vector<term*>& group) {
               ((a.label.pos & d) != 0) == ((b.label.neg & d) != 0)) {
             a.label.pos &= ~d;
             a.label.neg &= ~d;
-            group.erase(group.begin() + static_cast<std::ptrdiff_t>(j));
+            removed[j] = true;
             changed = true;
-            goto next_round;
           }
         }
       }
     }
-  next_round:;
   }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < group.size(); ++i) {
+    if (!removed[i]) group[k++] = group[i];
+  }
+  group.resize(k);
 }
 
 }  // namespace
 
-void reduce(std::vector<term>& terms) {
+void reduce(std::vector<term>& terms, bool ignore_labels) {
   if (terms.size() < 2) return;
   std::map<std::vector<std::uint32_t>, std::vector<term*>> groups;
   for (term& t : terms) {
@@ -106,14 +131,16 @@ void reduce(std::vector<term>& terms) {
   std::vector<term> out;
   out.reserve(terms.size());
   for (auto& [k, group] : groups) {
-    if (group.size() <= 64) reduce_group(group);  // quadratic: only on small groups
+    if (group.size() <= 64 || ignore_labels) reduce_group(group, ignore_labels);
     for (term* t : group) out.push_back(std::move(*t));
   }
   terms = std::move(out);
 }
 
-result<tableau> tableau::make(const std::vector<formula>& roots, const limits& bounds) {
+result<tableau> tableau::make(const std::vector<formula>& roots, const limits& bounds,
+                              bool emptiness_only) {
   tableau t;
+  t.emptiness_only_ = emptiness_only;
   t.max_states_ = bounds.max_states;
   t.deadline_ = std::chrono::steady_clock::now() + bounds.time;
   std::unordered_set<formula> seen;
@@ -160,7 +187,7 @@ const std::vector<term>& tableau::expand(formula f) {
     case op::next: r.push_back(term{cube{}, {f[0]}, 0}); break;
     case op::conj: {
       r = expand(f[0]);
-      for (std::size_t i = 1; i < f.arity() && !r.empty(); ++i) r = product(r, expand(f[i]));
+      for (std::size_t i = 1; i < f.arity() && !r.empty(); ++i) r = product(r, expand(f[i]), false);
       break;
     }
     case op::disj:
@@ -188,14 +215,14 @@ const std::vector<term>& tableau::expand(formula f) {
     }
     case op::release: {  // b & (a | X(a R b))
       const std::vector<term>& b = expand(f[1]);
-      r = product(b, expand(f[0]));
+      r = product(b, expand(f[0]), false);
       append(r, with_next(b, f, 0));
       reduce(r);
       break;
     }
     case op::strong_release: {  // b & (a | X(a M b)), postponing
       const std::vector<term>& b = expand(f[1]);
-      r = product(b, expand(f[0]));
+      r = product(b, expand(f[0]), false);
       append(r, with_next(b, f, acc_mask{1} << eventualities_.at(f)));
       reduce(r);
       break;
@@ -229,11 +256,19 @@ result<const std::vector<tableau_edge>*> tableau::successors(std::uint32_t s) {
   if (states_[s].expanded) return &states_[s].out;
   COTTL_RETURN_IF_ERROR(check_time());
   // Copy: expand() may grow memo_, but element references stay valid; states_ may not.
-  const std::vector<term>& terms = expand(states_[s].f);
+  const std::vector<term>* terms = &expand(states_[s].f);
+  // Emptiness only: labels may be dropped once the terms are final (never on intermediate
+  // expansions, where a label still meets the labels of other conjuncts).
+  std::vector<term> collapsed;
+  if (emptiness_only_ && terms->size() > 1) {
+    collapsed = *terms;
+    reduce(collapsed, true);
+    terms = &collapsed;
+  }
   std::vector<tableau_edge> out;
-  out.reserve(terms.size());
+  out.reserve(terms->size());
   const acc_mask all = all_acc();
-  for (const term& t : terms) {
+  for (const term& t : *terms) {
     const formula dst = t.next.empty() ? formula::tt() : formula::conj(t.next);
     if (dst.is(op::ff)) continue;
     COTTL_ASSIGN_OR_RETURN(const std::uint32_t d, state(dst));

@@ -41,8 +41,11 @@ struct tableau_edge {
 class tableau {
  public:
   /// Collects propositions and eventualities of every root; fails beyond 64 of either.
+  /// With `emptiness_only`, terms that share successor and postponements keep one label (any
+  /// satisfiable one): the automaton then has the same accepting runs up to labels, so it can
+  /// decide emptiness and give witnesses, but not membership of arbitrary words.
   [[nodiscard]] static result<tableau> make(const std::vector<ltl::formula>& roots,
-                                            const limits& bounds);
+                                            const limits& bounds, bool emptiness_only = false);
 
   [[nodiscard]] const std::vector<std::string>& aps() const noexcept { return aps_; }
   [[nodiscard]] unsigned num_eventualities() const noexcept {
@@ -86,12 +89,14 @@ class tableau {
   std::unordered_map<ltl::formula, std::uint32_t> ids_;
   std::deque<state_data> states_;  // deque: successor lists never move
   std::size_t max_states_ = 0;
+  bool emptiness_only_ = false;
   std::chrono::steady_clock::time_point deadline_;
   unsigned tick_ = 0;
 };
 
 /// Removes duplicate and dominated terms (same successor, weaker label, fewer postponements)
-/// and merges pairs that differ only by the polarity of one literal.
-void reduce(std::vector<term>& terms);
+/// and merges pairs that differ only by the polarity of one literal. With `ignore_labels`, a
+/// term dominates another with the same successor whenever it postpones no more.
+void reduce(std::vector<term>& terms, bool ignore_labels = false);
 
 }  // namespace cottl::automata::detail
