@@ -119,7 +119,7 @@ bool context_holds(const entry& e, const std::vector<token>& tokens,
   std::size_t slot = e.context.size();
   std::size_t words = 0;
   std::size_t i = first;
-  while (i > 0 && slot > 0 && words < detail::context_window) {
+  while (i > 0 && slot > 0 && words < e.window) {
     --i;
     if (sentence_end(tokens[i])) return false;
     if (tokens[i].punct) continue;

@@ -165,7 +165,23 @@ result<phrase_pattern> compile_phrase(std::string_view phrase) {
     if (j == i) break;
     const std::string_view chunk = phrase.substr(i, j - i);
     i = j;
-    if (chunk == "...") {
+    if (chunk.starts_with("...")) {
+      const std::string_view digits = chunk.substr(3);
+      if (!digits.empty()) {
+        std::size_t w = 0;
+        for (const char c : digits) {
+          if (c < '0' || c > '9' || w > max_context_window) {
+            return fail(errc::invalid_input, "'" + std::string(chunk) +
+                                                 "': a window is '...' followed by a number of words");
+          }
+          w = w * 10 + static_cast<std::size_t>(c - '0');
+        }
+        if (w == 0 || w > max_context_window) {
+          return fail(errc::invalid_input, "'" + std::string(chunk) + "': the window must be 1 to " +
+                                               std::to_string(max_context_window) + " words");
+        }
+        out.window = w;
+      }
       if (seen_gap) return fail(errc::invalid_input, "a phrase may contain only one '...'");
       if (current.empty()) return fail(errc::invalid_input, "'...' needs words before it");
       seen_gap = true;
@@ -219,6 +235,7 @@ lexicon::lexicon(const domain& d) {
     entry e;
     e.proposition = prop;
     e.phrase = std::move(phrase);
+    e.window = p.window;
     e.derived = derived;
     for (const auto& s : p.context) {
       std::vector<std::uint32_t> ids;

@@ -22,10 +22,12 @@ using slot_words = std::vector<std::string>;
 struct phrase_pattern {
   std::vector<slot_words> context;
   std::vector<slot_words> body;
+  std::size_t window = 6;  ///< `...N`: how many words before the body the context may start
 };
 
 /// Parses a domain phrase: words separated by spaces, `a|b` alternatives for one word, and at
-/// most one ` ... ` separating a context from the body. Errors say what is wrong.
+/// most one ` ... ` (or ` ...N `, N from 1 to 20 words) separating a context from the body.
+/// Errors say what is wrong.
 [[nodiscard]] result<phrase_pattern> compile_phrase(std::string_view phrase);
 
 /// The key a token is matched by: its lemma, with ordinals canonical ("first", "onest" -> "1st").
@@ -45,8 +47,9 @@ struct phrase_pattern {
 /// `cap + 1` as soon as the distance must exceed `cap`.
 [[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap);
 
-/// How far a context may stand before the mention, in words.
+/// How far a context may stand before the mention, in words, unless the phrase says `...N`.
 inline constexpr std::size_t context_window = 6;
+inline constexpr std::size_t max_context_window = 20;
 
 /// The proposition of an `ignore` entry: consumed, but no mention.
 inline constexpr std::uint32_t ignored = UINT32_MAX;
@@ -56,6 +59,7 @@ struct entry {
   std::vector<std::vector<std::uint32_t>> context;  ///< key ids per slot
   std::vector<std::vector<std::uint32_t>> body;     ///< key ids per slot
   std::string phrase;
+  std::size_t window = context_window;
   bool derived = false;  ///< a lone distinctive word taken from a longer phrase
 };
 

@@ -87,7 +87,10 @@ INSTANTIATE_TEST_SUITE_P(
         ground_case{"clean_up", "visit the red room and drag the chair over to the blue room",
                     "R X"},
         ground_case{"clean_up", "take the chair out of the red room and leave it in the green room",
+                    "C R"},  // the chair is more than ten words before "green room": a limit
+        ground_case{"clean_up", "fetch the chair from the red room and bring it to the green room",
                     "R Z"},
+        ground_case{"clean_up", "make it to the blue room", "B"},  // "it" alone is no object
         ground_case{"clean_up", "carry the yellow item into the green room", "R Z"},
         ground_case{"clean_up", "robot c go to the blue room", "B"},
         ground_case{"clean_up", "go to the cologreen room", "C"}));

@@ -57,6 +57,14 @@ TEST(lexicon, compile_phrase_forms) {
   EXPECT_EQ(ctx->context[0], (slot_words{"except", "not"}));
   EXPECT_EQ(ctx->body.size(), 2U);
 
+  EXPECT_EQ(ctx->window, 6U);
+  auto wide = compile_phrase("chair ...10 green room");
+  ASSERT_TRUE(wide);
+  EXPECT_EQ(wide->window, 10U);
+  EXPECT_FALSE(compile_phrase("chair ...0 green"));
+  EXPECT_FALSE(compile_phrase("chair ...99 green"));
+  EXPECT_FALSE(compile_phrase("chair ...x green"));
+
   auto underscored = compile_phrase("red_room");
   ASSERT_TRUE(underscored);
   EXPECT_EQ(underscored->body.size(), 2U);
