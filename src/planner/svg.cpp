@@ -190,8 +190,11 @@ std::string render_svg(const map& m, const lasso_plan* p, const svg_options& o) 
   s << "<text x=\"20\" y=\"32\" font-size=\"20\" font-weight=\"bold\" fill=\"#222\">"
     << esc(title) << "</text>\n";
   if (p != nullptr) {
-    std::string sub = p->exists ? "plan: " + std::to_string(p->steps.size()) + " steps, then a loop of " +
-                                      std::to_string(p->loop.size()) + " — cost " + trimmed(p->cost)
+    auto count = [](std::size_t k, const char* what) {
+      return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
+    };
+    std::string sub = p->exists ? "plan: " + count(p->steps.size(), "step") + ", then a loop of " +
+                                      count(p->loop.size(), "region") + " — cost " + trimmed(p->cost)
                                 : "no plan: " + p->reason;
     s << "<text x=\"20\" y=\"58\" font-size=\"14\" fill=\"" << (p->exists ? "#444" : "#b00020")
       << "\">" << esc(sub) << "</text>\n";
@@ -254,6 +257,7 @@ std::string render_svg(const map& m, const lasso_plan* p, const svg_options& o) 
     std::string props;
     for (const std::string& q : r.propositions) {
       if (!r.floor.empty() && q.find("floor") != std::string::npos) continue;  // the band says it
+      if (q == r.label()) continue;
       props += (props.empty() ? "" : ", ") + q;
     }
     if (props.size() > 26) props = props.substr(0, 25) + "…";

@@ -11,13 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common_backend.hpp"
 #include "cottl/ltl/parse.hpp"
 #include "cottl/ltl/print.hpp"
 #include "cottl/nlp/domain.hpp"
 #include "cottl/planner/map.hpp"
 #include "cottl/planner/plan.hpp"
 #include "cottl/planner/svg.hpp"
-#include "cottl/rules/translator.hpp"
 
 namespace cottl::cli {
 
@@ -111,8 +111,8 @@ int run_plan(int argc, char** argv) {
   auto* formula_opt = app.add_option("--formula", formula_text, "the LTL formula to satisfy");
   auto* instruction_opt = app.add_option(
       "--instruction", instruction,
-      "a planning instruction, translated to LTL first by the offline rules translator "
-      "(needs --domain)");
+      "a planning instruction, translated to LTL first (needs --domain; the backend options "
+      "below choose the translator, the offline rules translator by default)");
   formula_opt->excludes(instruction_opt);
   app.add_option("-d,--domain", domain_name,
                  "built-in domain name or path (for --instruction; with --formula it supplies the "
@@ -126,6 +126,8 @@ int run_plan(int argc, char** argv) {
   app.add_flag("--no-stay", no_stay,
                "do not let the robot wait in a region (by default staying put is a free move, "
                "and a task that ends loops on its last region)");
+  backend_options backend;
+  add_backend_options(app, backend);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -150,7 +152,7 @@ int run_plan(int argc, char** argv) {
   }
   ltl::formula f;
   if (!instruction.empty()) {
-    auto t = rules::rules_translator::make(*d);
+    auto t = make_translator(backend, *d);
     if (!t) return error_out(t.error());
     const nlp::translation tr = (*t)->translate(instruction);
     if (!tr.value.valid()) {
