@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <string>
 
 #include "cottl/ltl/parse.hpp"
 #include "cottl/planner/map.hpp"
@@ -45,7 +46,7 @@ void run(benchmark::State& state, const char* text) {
       return;
     }
     last = std::move(*p);
-    benchmark::DoNotOptimize(last.cost);
+    benchmark::DoNotOptimize(last.moves);
   }
   state.counters["regions"] = double(g.regions.size());
   state.counters["formula_size"] = double(f.length());
@@ -53,7 +54,8 @@ void run(benchmark::State& state, const char* text) {
   state.counters["product_states"] = double(last.stats.product_states);
   state.counters["cycle_searches"] = double(last.stats.cycle_searches);
   state.counters["cycle_states"] = double(last.stats.cycle_states);
-  state.counters["cost"] = last.exists ? last.cost : -1;
+  state.SetLabel(last.exists ? "plan cost " + std::to_string(static_cast<long long>(last.cost))
+                             : std::string("no plan"));
 }
 
 void bm_sequence(benchmark::State& state) { run(state, sequence); }
