@@ -69,7 +69,9 @@ TEST_P(BuiltInExamples, CoverEveryFrequentStructureOfTheDevData) {
   }
   ASSERT_GT(lines, 0u);
   for (const auto& [s, n] : seen) {
-    if (n * 100 >= lines) EXPECT_TRUE(covered.count(s)) << s << " (" << n << " of " << lines << " lines)";
+    if (n * 100 >= lines) {
+      EXPECT_TRUE(covered.count(s)) << s << " (" << n << " of " << lines << " lines)";
+    }
   }
 }
 

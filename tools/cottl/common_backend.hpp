@@ -18,16 +18,16 @@ namespace cottl::cli {
 /// never an option: only the *name* of the environment variable holding it is.
 struct backend_options {
   std::string backend = "rules";          ///< rules | openai | replay
-  std::string model;                      ///< required for openai (and recorded in replays)
-  std::string base_url;                   ///< "" = $OPENAI_BASE_URL, else https://api.openai.com/v1
+  std::string model{};                    ///< required for openai; replay: as recorded if empty
+  std::string base_url{};                 ///< "" = $OPENAI_BASE_URL, else https://api.openai.com/v1
   std::string api_key_env = "OPENAI_API_KEY";
   int samples = 3;                        ///< k valid samples voted on
   std::string prompt_style = "cot-tl";    ///< cot-tl | classical-cot | io
   bool no_srl = false;                    ///< omit the semantic roles from the prompt
   bool no_check = false;                  ///< skip model checking and re-prompting
   bool strict = false;                    ///< no majority -> ambiguity error
-  std::string record;                     ///< openai: write the exchanges to this JSONL file
-  std::string replay;                     ///< replay: read the exchanges from this JSONL file
+  std::string record{};                   ///< openai: write the exchanges to this JSONL file
+  std::string replay{};                   ///< replay: read the exchanges from this JSONL file
   double temperature = 0.2;
   int max_tokens = 400;
   long long seed = -1;                    ///< < 0: do not send a seed

@@ -17,8 +17,8 @@ namespace cottl::llm {
 
 /// One chat message; `role` is "system", "user" or "assistant".
 struct message {
-  std::string role;
-  std::string content;
+  std::string role{};
+  std::string content{};
   friend bool operator==(const message&, const message&) = default;
 };
 
@@ -28,13 +28,13 @@ struct sampling {
   int max_tokens = 400;
   std::vector<std::string> stop{"FINISH"};
   int n = 1;                          ///< completions wanted
-  std::optional<std::int64_t> seed;   ///< sent only when set
+  std::optional<std::int64_t> seed{};  ///< sent only when set
 };
 
 struct request {
-  std::string model;
-  std::vector<message> messages;
-  sampling params;
+  std::string model{};
+  std::vector<message> messages{};
+  sampling params{};
 };
 
 struct token_usage {
@@ -50,13 +50,13 @@ struct token_usage {
 };
 
 struct completion {
-  std::string text;
-  std::string finish_reason;  ///< "stop", "length", ... as the server said ("" if not)
+  std::string text{};
+  std::string finish_reason{};  ///< "stop", "length", ... as the server said ("" if not)
 };
 
 struct response {
-  std::vector<completion> choices;  ///< exactly `params.n` of them on success
-  token_usage usage;
+  std::vector<completion> choices{};  ///< exactly `params.n` of them on success
+  token_usage usage{};
 };
 
 /// A source of completions. `complete` is thread-safe, never throws, and reports transport,

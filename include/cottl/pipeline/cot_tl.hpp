@@ -16,10 +16,10 @@
 namespace cottl::pipeline {
 
 struct pipeline_options {
-  std::string model;
-  prompt_options prompt;
+  std::string model{};
+  prompt_options prompt{};
   /// Temperature, max tokens, stop and seed of every request (`n` is set by the pipeline).
-  llm::sampling sampling;
+  llm::sampling sampling{};
   int samples = 3;    ///< k, the samples voted on (asked for in one request with n = k)
   int max_tries = 5;  ///< per sample, the first try included; then the sample is an error
   bool check = true;  ///< false: parse and propositions only, no re-prompts

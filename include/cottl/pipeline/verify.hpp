@@ -27,8 +27,8 @@ enum class check_kind : unsigned char {
 
 struct check_result {
   check_kind kind = check_kind::ok;
-  ltl::formula value;   ///< the parsed formula (null for no_formula and syntax)
-  std::string message;  ///< "ok", or what is wrong, addressed to the model
+  ltl::formula value{};///< the parsed formula (null for no_formula and syntax)
+  std::string message{};///< "ok", or what is wrong, addressed to the model
   [[nodiscard]] bool accepted() const noexcept {
     return kind == check_kind::ok || kind == check_kind::undecided;
   }

@@ -16,14 +16,14 @@ namespace cottl::pipeline {
 
 /// One equivalence class of answers.
 struct candidate {
-  ltl::formula value;                ///< the first answer of the class
-  std::vector<std::size_t> members;  ///< indices into the answers, ascending
+  ltl::formula value{};              ///< the first answer of the class
+  std::vector<std::size_t> members{};///< indices into the answers, ascending
   double share = 0.0;                ///< members / answers
   double score = 0.0;                ///< confidence_score of `value`
 };
 
 struct vote_result {
-  std::vector<candidate> classes;  ///< largest first; ties by first member
+  std::vector<candidate> classes{};///< largest first; ties by first member
   std::size_t winner = 0;          ///< index into `classes`
   bool tie = false;                ///< several classes were largest; the score decided
 };
