@@ -402,10 +402,20 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
                                           std::to_string(o.bounds.max_states * 64) +
                                           " (state, acceptance) pairs");
   }
-  std::vector<weight> seen_dist(n * masks);
-  std::vector<std::uint64_t> seen_parent(n * masks);
-  std::vector<std::uint32_t> seen_stamp(n * masks, 0);
+  // The loop searches' (state, mask) table: flat when small, hashed when large (a reach task's
+  // single search settles a handful of pairs; a patrol's hundreds of searches need speed).
+  struct slot {
+    weight dist;
+    std::uint64_t parent = 0;
+    std::uint32_t stamp = 0;
+  };
+  const bool flat_table = n * masks <= (std::uint64_t{1} << 20);
+  std::vector<slot> flat_slots(flat_table ? n * masks : 0);
+  std::unordered_map<std::uint64_t, slot> hashed_slots;
   std::uint32_t stamp = 0;
+  auto table = [&](std::uint64_t k) -> slot& {
+    return flat_table ? flat_slots[k] : hashed_slots[k];
+  };
   for (const auto& [key, entry] : entries) {
     if (best <= key) break;
     ++answer.stats.cycle_searches;
@@ -413,6 +423,7 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
     auto over = [&](weight w) { return !is_infinite(best) && !(dist[entry] + w < best); };
     // Dijkstra over (state, mask of acceptance sets met) from `entry` back to (entry, all).
     ++stamp;
+    hashed_slots.clear();
     min_queue queue;
     const std::uint64_t origin = std::numeric_limits<std::uint64_t>::max();
     const std::uint64_t goal = entry * masks + all;
@@ -428,10 +439,9 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
     auto relax = [&](std::uint64_t from, std::uint32_t s, std::uint32_t mask, weight w) {
       if (over(w + remaining(s, mask))) return;
       const std::uint64_t k = s * masks + mask;
-      if (seen_stamp[k] == stamp && !(w < seen_dist[k])) return;
-      seen_stamp[k] = stamp;
-      seen_dist[k] = w;
-      seen_parent[k] = from;
+      slot& t = table(k);
+      if (t.stamp == stamp && !(w < t.dist)) return;
+      t = {w, from, stamp};
       queue.push({w, k});
     };
     for (std::uint32_t i = p.first[entry]; i < p.first[entry + 1]; ++i) {
@@ -442,7 +452,7 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
     while (!queue.empty()) {
       const auto [w, k] = queue.top();
       queue.pop();
-      if (seen_dist[k] < w) continue;
+      if (table(k).dist < w) continue;
       if (over(w)) break;
       if (clock.passed()) return timed_out();
       ++answer.stats.cycle_states;
@@ -458,12 +468,12 @@ result<region_lasso> cheapest_lasso(const map& m, const automata::tgba& a,
       }
     }
     if (!reached) continue;
-    const weight total = dist[entry] + seen_dist[goal];
+    const weight total = dist[entry] + table(goal).dist;
     if (!(total < best)) continue;
     best = total;
     best_entry = entry;
     best_cycle.clear();
-    for (std::uint64_t k = seen_parent[goal]; k != origin; k = seen_parent[k]) {
+    for (std::uint64_t k = table(goal).parent; k != origin; k = table(k).parent) {
       best_cycle.push_back(static_cast<std::uint32_t>(k / masks));
     }
     best_cycle.push_back(entry);
