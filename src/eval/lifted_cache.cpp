@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "cottl/ltl/rewrite.hpp"
 
@@ -36,8 +37,13 @@ lifted_instruction lift_instruction(std::string_view instruction, const nlp::gro
 std::optional<ltl::formula> lift_prediction(ltl::formula prediction, const lifted_instruction& l) {
   std::map<std::string, std::string, std::less<>> names;
   for (std::size_t i = 0; i < l.names.size(); ++i) names[l.names[i]] = ltl::placeholder(i);
+  std::set<std::string, std::less<>> placeholders;
+  for (std::size_t i = 0; i < l.names.size() + 64; ++i) placeholders.insert(ltl::placeholder(i));
   for (const std::string& p : ltl::atomic_propositions(prediction)) {
-    if (!names.contains(p)) return std::nullopt;
+    // A proposition the instruction does not mention was inferred from the words around the
+    // mentions, which every instruction with this lifted text shares: it stays as it is. Only
+    // a name that reads as a placeholder could be confused, so such answers are not cached.
+    if (!names.contains(p) && placeholders.contains(p)) return std::nullopt;
   }
   return ltl::rename(prediction, names);
 }

@@ -311,7 +311,7 @@ std::string svg_chart(const std::vector<report_entry>& entries, std::size_t max_
   s += "<text x=\"" + fixed(left, 0) + "\" y=\"" + fixed(panel2_top, 1) +
        "\" font-size=\"16\" font-weight=\"bold\">Accuracy per lifted gold structure (most "
        "frequent, all runs)</text>\n";
-  const double bx = left + label_w, bmax = width - bx - 90;
+  const double bx = left + label_w, bmax = width - bx - 140;
   for (std::size_t i = 0; i < structures.size(); ++i) {
     const double y = panel2_top + 20 + (bar_h + 6) * static_cast<double>(i);
     std::string label = structures[i].label;

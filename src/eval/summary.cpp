@@ -16,7 +16,8 @@ double sample_stddev(const std::vector<double>& xs, double mean) {
   if (xs.size() < 2) return 0.0;
   double sq = 0.0;
   for (const double x : xs) sq += (x - mean) * (x - mean);
-  return std::sqrt(sq / static_cast<double>(xs.size() - 1));
+  const double sd = std::sqrt(sq / static_cast<double>(xs.size() - 1));
+  return sd < 1e-12 ? 0.0 : sd;  // identical runs: no rounding noise in the table
 }
 
 std::string fixed(double x, int digits) {

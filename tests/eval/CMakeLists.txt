@@ -5,3 +5,7 @@ foreach(name dataset error_kind store rate_limit lifted_cache runner summary rep
 endforeach()
 cottl_test(eval_cli_test SOURCES cli_test.cpp DEPS cottl_eval nlohmann_json::nlohmann_json)
 add_dependencies(eval_cli_test cottl)
+if(TARGET cottl_rules)
+  cottl_test(eval_rules_cache_test SOURCES rules_cache_test.cpp DEPS cottl_eval cottl_rules
+             LABELS data)
+endif()

@@ -40,11 +40,17 @@ TEST(lift_prediction, round_trips_through_the_placeholders) {
   EXPECT_EQ(unlift_prediction(*shape, green_red), *ltl::parse_formula("F (green & F red)"));
 }
 
-TEST(lift_prediction, a_proposition_the_instruction_does_not_mention_is_not_cached) {
+TEST(lift_prediction, propositions_the_instruction_does_not_mention_stay) {
   const auto d = testing::rooms_domain();
   const nlp::grounder g(d);
   const auto l = lift_instruction("go to the red room", g);
-  EXPECT_FALSE(lift_prediction(*ltl::parse_formula("F red & G !green"), l));
+  const auto shape = lift_prediction(*ltl::parse_formula("F red & G !green"), l);
+  ASSERT_TRUE(shape);
+  EXPECT_EQ(*shape, *ltl::parse_formula("F p1 & G !green"));
+  const auto blue = lift_instruction("go to the blue room", g);
+  EXPECT_EQ(unlift_prediction(*shape, blue), *ltl::parse_formula("F blue & G !green"));
+  // An unmentioned proposition named like a placeholder would be ambiguous: not cached.
+  EXPECT_FALSE(lift_prediction(*ltl::parse_formula("F red & G !p2"), l));
 }
 
 TEST(lifted_cache, concurrent_workers_with_one_key_ask_once) {

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common_backend.hpp"
 #include "cottl/eval/dataset.hpp"
 #include "cottl/eval/progress_bar.hpp"
 #include "cottl/eval/report.hpp"
@@ -30,7 +31,6 @@
 #include "cottl/eval/summary.hpp"
 #include "cottl/nlp/domain.hpp"
 #include "cottl/nlp/ground.hpp"
-#include "cottl/rules/translator.hpp"
 
 namespace cottl::cli {
 
@@ -66,25 +66,30 @@ class delayed_translator final : public nlp::translator {
   std::chrono::milliseconds delay_;
 };
 
-struct backend_choice {
-  std::string backend = "rules";
-  std::string script;  // hidden: the scripted backend's answer table
-};
+std::string file_hash(const std::filesystem::path& p);
 
-// The one place a backend is made; becomes make_translator(options, d) of common_backend.hpp
-// once that lands (its settings then go into the recorded configuration as well).
-result<std::unique_ptr<nlp::translator>> make_backend(const backend_choice& b,
-                                                      const nlp::domain& d) {
-  if (!b.script.empty()) {
-    COTTL_ASSIGN_OR_RETURN(auto s, eval::scripted_translator::from_file(b.script, d.parse_options()));
-    return std::unique_ptr<nlp::translator>(new eval::scripted_translator(std::move(s)));
-  }
-  if (b.backend == "rules") {
-    COTTL_ASSIGN_OR_RETURN(auto t, rules::rules_translator::make(d));
-    return std::unique_ptr<nlp::translator>(std::move(t));
-  }
-  return fail(errc::invalid_input, "unknown backend '" + b.backend + "' (available: rules)",
-              "--backend");
+// The answers of a backend depend on these settings; they are recorded in the database (a
+// resumed run must use the same) and are part of every lifted-cache key. Transport settings
+// (timeouts, in-flight bound, --record) and the API key are not.
+std::string backend_settings(const backend_options& o, const std::string& script_hash) {
+  if (!script_hash.empty()) return "script=" + script_hash;
+  if (o.backend == "rules") return "backend=rules";
+  nlohmann::json j{{"backend", o.backend},         {"model", o.model},
+                   {"base_url", o.base_url},       {"samples", o.samples},
+                   {"prompt_style", o.prompt_style}, {"no_srl", o.no_srl},
+                   {"no_check", o.no_check},       {"strict", o.strict},
+                   {"temperature", o.temperature}, {"max_tokens", o.max_tokens},
+                   {"seed", o.seed},               {"max_tries", o.max_tries}};
+  if (o.backend == "replay") j["replay"] = file_hash(o.replay);
+  return j.dump();
+}
+
+std::string ablation_of(const backend_options& o) {
+  if (o.backend == "rules") return "-";
+  std::string a;
+  if (o.no_srl) a += "no-srl";
+  if (o.no_check) a += a.empty() ? "no-check" : ",no-check";
+  return a.empty() ? "full" : a;
 }
 
 std::string file_hash(const std::filesystem::path& p) {
@@ -128,7 +133,8 @@ int run_eval(int argc, char** argv) {
                "--db after an interruption (Ctrl-C, kill -9) and it resumes.",
                "cottl eval"};
   std::string domain_name, dataset_path, db_path, report_dir;
-  backend_choice backend;
+  backend_options backend;
+  std::string script;
   int runs = 3, jobs = 1;
   double rate = 0.0;
   bool json = false, no_cache = false, quiet = false;
@@ -136,8 +142,7 @@ int run_eval(int argc, char** argv) {
   long long check_ms = 10'000, delay_ms = 0;
   app.add_option("-d,--domain", domain_name, "built-in domain name or path to a domain file");
   app.add_option("--dataset", dataset_path, "the dataset file, one 'instruction;gold' a line");
-  app.add_option("--backend", backend.backend, "translator backend (rules: offline)")
-      ->capture_default_str();
+  add_backend_options(app, backend);
   app.add_option("--runs", runs, "independent runs (mean ± σ over them)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("-j,--jobs", jobs, "concurrent translator calls")
@@ -161,7 +166,7 @@ int run_eval(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress output");
   // Test and experiment hooks, documented in tests/eval/cli_test.cpp: a scripted backend
   // answering from an 'instruction;formula' table, and a sleep before every translator call.
-  app.add_option("--script", backend.script)->group("");
+  app.add_option("--script", script)->group("");
   app.add_option("--delay-ms", delay_ms)->group("");
 
   std::vector<std::string> report_dbs;
@@ -188,24 +193,32 @@ int run_eval(int argc, char** argv) {
   if (!d) return report_error("eval", d.error());
   auto data = eval::load_dataset(dataset_path, d->parse_options(), limit);
   if (!data) return report_error("eval", data.error());
-  auto t = make_backend(backend, *d);
-  if (!t) return report_error("eval", t.error());
-  std::unique_ptr<nlp::translator> translator = std::move(*t);
+  std::unique_ptr<nlp::translator> translator;
+  if (!script.empty()) {
+    auto s = eval::scripted_translator::from_file(script, d->parse_options());
+    if (!s) return report_error("eval", s.error());
+    translator = std::make_unique<eval::scripted_translator>(std::move(*s));
+  } else {
+    auto t = make_translator(backend, *d);
+    if (!t) return report_error("eval", t.error());
+    translator = std::move(*t);
+  }
   if (delay_ms > 0) {
     translator = std::make_unique<delayed_translator>(std::move(translator),
                                                       std::chrono::milliseconds(delay_ms));
   }
-  const std::string backend_name = backend.script.empty() ? backend.backend : "scripted";
+  const std::string backend_name =
+      !script.empty() ? "scripted"
+                      : backend.model.empty() ? backend.backend : backend.backend + " " + backend.model;
   std::map<std::string, std::string> config{
       {"domain", d->name},
       {"domain_hash", d->source.empty() ? "-" : file_hash(d->source)},
       {"dataset", data->name},
       {"dataset_hash", eval::hash_hex(data->hash)},
       {"backend", backend_name},
-      {"backend_settings",
-       backend.script.empty() ? "backend=" + backend.backend : "script=" + file_hash(backend.script)},
-      {"prompt_style", "-"},
-      {"ablation", "-"},
+      {"backend_settings", backend_settings(backend, script.empty() ? "" : file_hash(script))},
+      {"prompt_style", script.empty() && backend.backend != "rules" ? backend.prompt_style : "-"},
+      {"ablation", script.empty() ? ablation_of(backend) : "-"},
   };
 
   auto db = eval::store::open(db_path.empty() ? std::string(":memory:") : db_path);

@@ -30,9 +30,10 @@ struct lifted_instruction {
 [[nodiscard]] lifted_instruction lift_instruction(std::string_view instruction,
                                                   const nlp::grounder& g);
 
-/// The prediction with its propositions replaced by the placeholders `ltl::placeholder(i)`,
-/// or nullopt when it mentions a proposition that the instruction does not (then reusing it
-/// for another instruction would be unfounded, so it is not cached).
+/// The prediction with the propositions the instruction mentions replaced by the placeholders
+/// `ltl::placeholder(i)`. Propositions it does not mention stay (they were inferred from the
+/// words every instruction with the same lifted text shares). nullopt when such a proposition
+/// is itself named like a placeholder (`p3`), which would be ambiguous.
 [[nodiscard]] std::optional<ltl::formula> lift_prediction(ltl::formula prediction,
                                                           const lifted_instruction& l);
 
