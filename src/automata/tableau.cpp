@@ -117,6 +117,42 @@ void reduce_group(std::vector<term*>& group, bool ignore_labels) {
   group.resize(k);
 }
 
+// Within terms sharing successor: drop b when some a postpones no more and a's literals over
+// `ctx` are among b's (its other literals cannot clash with anything to come).
+void reduce_in(std::vector<term>& terms, std::uint64_t ctx) {
+  if (terms.size() < 2) return;
+  std::map<std::vector<std::uint32_t>, std::vector<term*>> groups;
+  for (term& t : terms) {
+    std::vector<std::uint32_t> k;
+    k.reserve(t.next.size());
+    for (const formula f : t.next) k.push_back(f.id());
+    groups[std::move(k)].push_back(&t);
+  }
+  std::vector<term> out;
+  out.reserve(terms.size());
+  for (auto& [k, group] : groups) {
+    std::stable_sort(group.begin(), group.end(), [&](const term* a, const term* b) {
+      const int la = std::popcount(a->postponed) * 64 + std::popcount((a->label.pos | a->label.neg) & ctx);
+      const int lb = std::popcount(b->postponed) * 64 + std::popcount((b->label.pos | b->label.neg) & ctx);
+      return la < lb;
+    });
+    std::vector<term*> kept;
+    for (term* t : group) {
+      bool dominated = false;
+      for (const term* a : kept) {
+        if ((a->postponed & ~t->postponed) == 0 && (a->label.pos & ctx & ~t->label.pos) == 0 &&
+            (a->label.neg & ctx & ~t->label.neg) == 0) {
+          dominated = true;
+          break;
+        }
+      }
+      if (!dominated) kept.push_back(t);
+    }
+    for (term* t : kept) out.push_back(std::move(*t));
+  }
+  terms = std::move(out);
+}
+
 }  // namespace
 
 void reduce(std::vector<term>& terms, bool ignore_labels) {
@@ -232,6 +268,75 @@ const std::vector<term>& tableau::expand(formula f) {
   return memo_.emplace(f, std::move(r)).first->second;
 }
 
+std::uint64_t tableau::ap_mask(formula f) {
+  if (f.is(op::ap)) return std::uint64_t{1} << ap_bit_.at(f.name());
+  if (f.arity() == 0) return 0;
+  if (auto it = ap_masks_.find(f); it != ap_masks_.end()) return it->second;
+  std::uint64_t m = 0;
+  for (const formula g : f.operands()) m |= ap_mask(g);
+  ap_masks_.emplace(f, m);
+  return m;
+}
+
+const std::vector<term>& tableau::expand_in(formula f, std::uint64_t ctx) {
+  if (f.arity() == 0 || f.is_literal() || f.is(op::next)) return expand(f);
+  const std::pair<std::uint32_t, std::uint64_t> key{f.id(), ctx};
+  if (auto it = ctx_memo_.find(key); it != ctx_memo_.end()) return it->second;
+  std::vector<term> r;
+  auto prod = [&](const std::vector<term>& x, const std::vector<term>& y, std::uint64_t c) {
+    std::vector<term> out = product(x, y, false);
+    reduce_in(out, c);
+    return out;
+  };
+  switch (f.kind()) {
+    case op::conj: {
+      const std::size_t n = f.arity();
+      std::vector<std::uint64_t> masks(n), after(n + 1, 0);
+      for (std::size_t i = 0; i < n; ++i) masks[i] = ap_mask(f[i]);
+      for (std::size_t i = n; i-- > 0;) after[i] = after[i + 1] | masks[i];
+      std::uint64_t before = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        // Operand i meets the operands before it, those after it, and the context.
+        const std::vector<term>& e = expand_in(f[i], ctx | before | after[i + 1]);
+        r = i == 0 ? e : prod(r, e, ctx | after[i + 1]);
+        if (i == 0) reduce_in(r, ctx | after[1]);
+        before |= masks[i];
+        if (r.empty()) break;
+      }
+      break;
+    }
+    case op::disj:
+      for (const formula g : f.operands()) append(r, expand_in(g, ctx));
+      reduce_in(r, ctx);
+      break;
+    case op::eventually:
+      r = expand_in(f[0], ctx);
+      r.push_back(term{cube{}, {f}, acc_mask{1} << eventualities_.at(f)});
+      reduce_in(r, ctx);
+      break;
+    case op::always: r = with_next(expand_in(f[0], ctx), f, 0); break;
+    case op::until:
+    case op::weak_until: {
+      r = expand_in(f[1], ctx);
+      const acc_mask p = f.is(op::until) ? acc_mask{1} << eventualities_.at(f) : 0;
+      append(r, with_next(expand_in(f[0], ctx), f, p));
+      reduce_in(r, ctx);
+      break;
+    }
+    case op::release:
+    case op::strong_release: {
+      const std::vector<term>& b = expand_in(f[1], ctx | ap_mask(f[0]));
+      r = prod(b, expand_in(f[0], ctx | ap_mask(f[1])), ctx);
+      const acc_mask p = f.is(op::strong_release) ? acc_mask{1} << eventualities_.at(f) : 0;
+      append(r, with_next(expand_in(f[1], ctx), f, p));
+      reduce_in(r, ctx);
+      break;
+    }
+    default: COTTL_ASSERT(false, "tableau formulas are in negation normal form");
+  }
+  return ctx_memo_.emplace(key, std::move(r)).first->second;
+}
+
 result<void> tableau::check_time() {
   if ((++tick_ & 255u) == 0 && std::chrono::steady_clock::now() > deadline_) {
     return fail(errc::timeout, "time limit reached while exploring the automaton (" +
@@ -256,15 +361,9 @@ result<const std::vector<tableau_edge>*> tableau::successors(std::uint32_t s) {
   if (states_[s].expanded) return &states_[s].out;
   COTTL_RETURN_IF_ERROR(check_time());
   // Copy: expand() may grow memo_, but element references stay valid; states_ may not.
-  const std::vector<term>* terms = &expand(states_[s].f);
-  // Emptiness only: labels may be dropped once the terms are final (never on intermediate
-  // expansions, where a label still meets the labels of other conjuncts).
-  std::vector<term> collapsed;
-  if (emptiness_only_ && terms->size() > 1) {
-    collapsed = *terms;
-    reduce(collapsed, true);
-    terms = &collapsed;
-  }
+  // Emptiness only: literals matter only while other conjuncts may still clash with them.
+  const std::vector<term>* terms =
+      emptiness_only_ ? &expand_in(states_[s].f, 0) : &expand(states_[s].f);
   std::vector<tableau_edge> out;
   out.reserve(terms->size());
   const acc_mask all = all_acc();

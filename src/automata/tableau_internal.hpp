@@ -67,6 +67,11 @@ class tableau {
   /// The expansion of a normalized formula (memoized).
   [[nodiscard]] const std::vector<term>& expand(ltl::formula f);
 
+  /// Emptiness-only expansion: only the literals of propositions in `ctx` (those that other
+  /// conjuncts of the enclosing state still mention) are kept apart; terms that differ in
+  /// other literals only are collapsed into one (memoized per (f, ctx)).
+  [[nodiscard]] const std::vector<term>& expand_in(ltl::formula f, std::uint64_t ctx);
+
   /// Fails with errc::timeout when the time bound is spent (checked cheaply).
   [[nodiscard]] result<void> check_time();
 
@@ -87,6 +92,15 @@ class tableau {
   std::unordered_map<ltl::formula, unsigned> eventualities_;
   std::unordered_map<ltl::formula, std::vector<term>> memo_;
   std::unordered_map<ltl::formula, std::uint32_t> ids_;
+  std::unordered_map<ltl::formula, std::uint64_t> ap_masks_;
+  struct ctx_key_hash {
+    std::size_t operator()(const std::pair<std::uint32_t, std::uint64_t>& k) const noexcept {
+      return std::hash<std::uint64_t>{}(k.second * 0x9e3779b97f4a7c15ULL ^ k.first);
+    }
+  };
+  std::unordered_map<std::pair<std::uint32_t, std::uint64_t>, std::vector<term>, ctx_key_hash>
+      ctx_memo_;
+  std::uint64_t ap_mask(ltl::formula f);
   std::deque<state_data> states_;  // deque: successor lists never move
   std::size_t max_states_ = 0;
   bool emptiness_only_ = false;

@@ -243,6 +243,24 @@ TEST(Equivalent, AgreesWithBruteForceOnShortLassos) {
   EXPECT_GT(different, 150);
 }
 
+// Conjunctions of response properties: 2^n states whose edges would multiply as 3^n cubes
+// (n = 5 here; n = 7 takes seconds, see the module limitations).
+TEST(Check, ManyResponsesStayFast) {
+  std::string many;
+  for (int i = 1; i <= 5; ++i) {
+    many += (i > 1 ? " & " : "") + std::string("G(a") + std::to_string(i) + " -> F b" +
+            std::to_string(i) + ")";
+  }
+  const ltl::formula f = parse(many);
+  const ltl::formula g = parse(many + " & G(a1 -> X F b1)");
+  auto e = equivalent(f, g, limits{.time = std::chrono::seconds(20)});
+  ASSERT_TRUE(e.has_value()) << e.error().what();
+  expect_witness(f, g, *e);
+  auto same = equivalent(f, parse("G(a5 -> F b5) & " + many));
+  ASSERT_TRUE(same.has_value());
+  EXPECT_TRUE(same->equivalent);
+}
+
 TEST(Check, LimitsGiveClearErrors) {
   // A counter-like formula with many states, under a tiny state limit.
   const ltl::formula f = parse("G F a & G F b & G F c & G (a -> X (b U c)) & F G (d | X e)");
