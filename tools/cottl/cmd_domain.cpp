@@ -94,6 +94,7 @@ int run_domain(int argc, char** argv) {
   CLI::App app{"Built-in and user domains: list them, show or check one, ground instructions.",
                "cottl domain"};
   app.require_subcommand(1);
+  app.fallthrough();  // "cottl domain show X --json" as well as "cottl domain --json show X"
   bool json = false;
   app.add_flag("--json", json, "print JSON (one object per line)");
   auto* list = app.add_subcommand("list", "print the names of the built-in domains");
