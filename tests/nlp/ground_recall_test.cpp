@@ -92,7 +92,7 @@ TEST_P(ground_recall, above_floor) {
 
 INSTANTIATE_TEST_SUITE_P(dev, ground_recall,
                          ::testing::Values(std::pair{"drone_plan", 0.935},
-                                           std::pair{"clean_up", 0.97},
+                                           std::pair{"clean_up", 0.975},
                                            std::pair{"pick_and_place", 0.94}),
                          [](const auto& info) { return std::string(info.param.first); });
 
