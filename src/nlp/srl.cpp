@@ -59,6 +59,13 @@ class reader {
   [[nodiscard]] int mention(std::size_t i) const { return i < size() ? mention_at_[i] : -1; }
   [[nodiscard]] detail::verb_entry verb(std::size_t i) const {
     if (i >= size() || mention_at_[i] >= 0) return {};
+    // "left to right", "to the left": a direction, not the verb "leave".
+    if (g_.tokens[i].norm == "left") {
+      const std::string_view p = i > 0 ? std::string_view(g_.tokens[i - 1].norm) : "";
+      if (p != "you" && p != "have" && p != "has" && p != "had" && p != "i" && p != "we") {
+        return {};
+      }
+    }
     return detail::lookup_verb(g_.tokens[i]);
   }
   // A negator, including the split contraction "don t" / "isn t".
@@ -141,9 +148,10 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     const bool away = next == "away" || next == "clear" || next == "out" || next == "off";
     if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
       c.avoid = true;
-    } else if (v.kind == verb_kind::maintain) {
-      c.maintain = true;
-    } else if (v.kind == verb_kind::depart || w == "outside" ||
+    } else if (v.kind == verb_kind::maintain &&
+               !(std::string_view(v.lemma) == "keep" && r.verb(i + 1).kind != verb_kind::none)) {
+      c.maintain = true;  // ("keep visiting X" is a repetition, not a place to stay)
+    } else if (v.kind == verb_kind::depart || w == "outside" || w == "off" ||
                (w == "out" && next == "of" && !c.avoid)) {
       c.depart = true;
     }

@@ -26,13 +26,14 @@ const std::unordered_map<std::string_view, verb_entry>& verbs() {
          "arrive", "get", "end", "finish", "approach", "descend", "ascend", "climb", "rise"});
     add(verb_kind::motion, "run-51.3.2",
         {"move", "navigate", "travel", "fly", "walk", "drive", "run", "roll", "hover", "step",
-         "journey", "wander", "float", "glide", "hop", "steer", "make", "land", "relocate"});
+         "journey", "wander", "float", "glide", "hop", "steer", "make", "land", "relocate",
+         "patrol", "circle", "tour"});
     add(verb_kind::motion, "reach-51.8", {"reach", "visit", "find", "attain", "hit", "seek"});
     add(verb_kind::traverse, "pass-51.1.2", {"pass", "cross", "traverse", "transit", "touch"});
     add(verb_kind::take, "get-13.5.1", {"pick", "grab", "collect", "grasp", "gather", "take",
                                         "retrieve", "fetch", "lift", "obtain", "pickup", "hold"});
     add(verb_kind::put, "put-9.1", {"put", "place", "drop", "deposit", "insert", "throw",
-                                    "toss", "dump", "store", "release", "set", "stack", "load"});
+                                    "toss", "dump", "store", "release", "set", "stack", "load", "bin"});
     add(verb_kind::carry, "carry-11.4", {"bring", "carry", "deliver", "transport", "haul"});
     add(verb_kind::carry, "push-12", {"push", "pull", "drag", "shove", "slide"});
     add(verb_kind::perceive, "search-35.2", {"scan", "search", "look", "locate", "explore",
@@ -42,7 +43,7 @@ const std::unordered_map<std::string_view, verb_entry>& verbs() {
     add(verb_kind::avoid, "avoid-52", {"avoid", "skip", "bypass", "evade", "dodge", "shun",
                                        "ignore", "omit", "exclude", "circumvent"});
     add(verb_kind::maintain, "exist-47.1", {"stay", "remain", "wait", "keep", "linger", "stick",
-                                            "dwell", "reside", "patrol", "loiter"});
+                                            "dwell", "reside", "loiter"});
     add(verb_kind::depart, "leave-51.2", {"leave", "exit", "depart", "quit", "abandon"});
     return t;
   }();

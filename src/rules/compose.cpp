@@ -69,7 +69,9 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
   };
   for (std::size_t c = 0; c < l.clauses.size(); ++c) {
     const nlp::clause& cl = l.clauses[c];
-    if (cl.link == nlp::link::after && c > 0) {
+    // "do A after B", and "do A once B" at the end: B comes first.
+    const bool trailing_once = cl.link == nlp::link::once && c + 1 == l.clauses.size();
+    if ((cl.link == nlp::link::after || trailing_once) && c > 0) {
       const std::size_t pc = pos(c), pp = pos(c - 1);
       if (pc > pp) {
         order.erase(order.begin() + static_cast<long>(pc));
@@ -144,8 +146,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
       bool replaced = false;
       for (const std::string& thing : {noun, std::string("object"), std::string("chair")}) {
         const nlp::grounding gg = g.ground(thing + " to the " + r.text);
-        if (gg.mentions.size() == 1 && gg.mentions[0].proposition != r.proposition &&
-            gg.mentions[0].first == 0) {
+        if (gg.mentions.size() == 1 && gg.mentions[0].proposition != r.proposition) {
           p.steps.push_back({.kind = "roles",
                              .text = "the " + noun + " is moved to " + r.text + ", which is " +
                                      gg.mentions[0].proposition,
@@ -231,7 +232,9 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
   const bool has_goal = std::any_of(roles.begin(), roles.end(), [](const nlp::role_label& r) {
     return r.role == role::destination || r.role == role::path;
   });
-  if (c.task_template.valid() && (manipulation || !has_goal)) {
+  // A domain with a template states that every task has that shape.
+  (void)has_goal;
+  if (c.task_template.valid()) {
     std::set<std::string> fixed;
     for (const std::string& ap : ltl::atomic_propositions(c.task_template)) {
       if (ap != c.task_slot) fixed.insert(ap);
@@ -404,7 +407,9 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
   std::vector<std::string> at_goal;
   for (constraint& a : avoids) {
     const bool bounded = a.scope == nlp::scope::until;
-    const avoid_reading reading = a.route ? c.avoid_route : c.avoid;
+    // An avoided route is avoided on the way, unless the words say "never" / "always".
+    const avoid_reading reading =
+        a.route && a.scope != nlp::scope::always ? c.avoid_route : c.avoid;
     if (goals.empty()) {
       globals.push_back(formula::always(formula::neg(formula::ap(a.name))));
       p.steps.push_back({.kind = "relation", .text = "never go to " + a.text,
@@ -454,6 +459,16 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     p.steps.push_back({.kind = "relation",
                        .text = "visit in this order: " + join_names(names, ", then "),
                        .formula = ""});
+  }
+
+  // Beyond a few dozen subgoals the instruction is not a planning task a person writes, and the
+  // check would be slow: answer with an error instead.
+  if (goals.size() + avoids.size() + stays.size() > 40) {
+    p.failure = error{errc::limit_exceeded,
+                      "the instruction has " + std::to_string(goals.size()) +
+                          " subgoals; the rules translator composes at most 40",
+                      "rules"};
+    return p;
   }
 
   // Step 4: compose, from the last goal back to the first.

@@ -1,5 +1,6 @@
 // Hand-labelled instructions (written for this test, not taken from the datasets) with the
-// propositions and roles the labeller must find.
+// propositions and roles the labeller must find. The pick-and-place domain grounds a colour only
+// as the task's exception (data/domains/pick_and_place.toml), so its themes carry no proposition.
 
 #include "cottl/nlp/srl.hpp"
 
@@ -64,26 +65,26 @@ const labelled cases[] = {
   {"clean_up", "avoid the green room", "C:avoid"},
   {"clean_up", "stay in the red room", "R:stay"},
   {"clean_up", "go into the yellow room and wait there", "Y:destination"},
-  {"clean_up", "move to the red room , grab the chair and drag it into the green room", "R:destination C:destination"},
+  {"clean_up", "move to the red room , grab the chair and drag it into the green room", "R:destination Z:destination"},
   {"clean_up", "leave the green room and walk to the blue room", "C:source B:destination"},
   {"clean_up", "make it to the blue room while avoiding red", "B:destination R:avoid"},
   // pick_and_place
   {"pick_and_place", "pick up every block except the red ones", "R:avoid"},
-  {"pick_and_place", "grab the green block and put it in the bin", "C:theme"},
-  {"pick_and_place", "collect the blue cubes and drop them into the crate", "B:theme"},
+  {"pick_and_place", "grab the green block and put it in the bin", ""},
+  {"pick_and_place", "collect the blue cubes and drop them into the crate", ""},
   {"pick_and_place", "put every cube that is not yellow in the basket", "Y:avoid"},
   {"pick_and_place", "move all blocks other than the green ones into the bin", "C:avoid"},
   {"pick_and_place", "ignore the red cubes and bin everything else", "R:avoid"},
   {"pick_and_place", "take all but the blue blocks and place them in the box", "B:avoid"},
-  {"pick_and_place", "search for yellow blocks and put them in the basket", "Y:theme"},
-  {"pick_and_place", "pick the red and the green blocks and leave the blue ones on the table", "R:theme C:theme B:avoid"},
+  {"pick_and_place", "search for yellow blocks and put them in the basket", ""},
+  {"pick_and_place", "pick the red and the green blocks and leave the blue ones on the table", "B:avoid"},
   {"pick_and_place", "never pick up green cubes , put the rest in the crate", "C:avoid"},
   {"pick_and_place", "sort every non red block into the bin", "R:avoid"},
-  {"pick_and_place", "grab the yellow block without touching the blue one", "Y:theme B:avoid"},
-  {"pick_and_place", "lift the red cube and drop it in the bin", "R:theme"},
+  {"pick_and_place", "grab the yellow block without touching the blue one", "B:avoid"},
+  {"pick_and_place", "lift the red cube and drop it in the bin", ""},
   {"pick_and_place", "skip yellow blocks while putting the others in the crate", "Y:avoid"},
-  {"pick_and_place", "find the blue block and move it to the bin", "B:theme"},
-  {"pick_and_place", "deposit each green cube in the container", "C:theme"},
+  {"pick_and_place", "find the blue block and move it to the bin", ""},
+  {"pick_and_place", "deposit each green cube in the container", ""},
 };
 // clang-format on
 

@@ -1,5 +1,295 @@
+// Instructions written for this test (not taken from the datasets), with the formula each must
+// be equivalent to, covering every composition rule; and a domain this translator has never
+// seen, given only as a file.
+
 #include "cottl/rules/translator.hpp"
 
 #include <gtest/gtest.h>
 
-TEST(translator, placeholder) { SUCCEED(); }
+#include <map>
+#include <memory>
+#include <string>
+
+#include "cottl/automata/check.hpp"
+#include "cottl/ltl/parse.hpp"
+#include "cottl/ltl/print.hpp"
+
+namespace cottl::rules {
+namespace {
+
+struct expectation {
+  const char* domain;
+  const char* instruction;
+  const char* formula;  ///< in the domain's syntax
+};
+
+// clang-format off
+const expectation cases[] = {
+  // reach
+  {"drone_plan", "fly to the blue room", "F ( blue_room )"},
+  {"drone_plan", "make your way up to landmark three", "F ( landmark_3 )"},
+  {"drone_plan", "head for the third floor please", "F ( third_floor )"},
+  {"clean_up", "walk into the yellow room", "F Y"},
+  {"clean_up", "head over to the red area", "F R"},
+  {"clean_up", "get yourself to the green room", "F C"},
+  // ordered visits
+  {"drone_plan", "visit the red room and then land on the second floor", "F ( red_room & F ( second_floor ) )"},
+  {"drone_plan", "fly to landmark one , next to the orange room , and finally to the green room", "F ( landmark_1 & F ( orange_room & F ( green_room ) ) )"},
+  {"drone_plan", "go to the yellow room then landmark two then the purple room then the first floor", "F ( yellow_room & F ( landmark_2 & F ( purple_room & F ( first_floor ) ) ) )"},
+  {"drone_plan", "head to the purple room after you have visited landmark three", "F ( landmark_3 & F ( purple_room ) )"},
+  {"drone_plan", "before flying to the blue room , stop by landmark one", "F ( landmark_1 & F ( blue_room ) )"},
+  {"drone_plan", "go to the green room , but visit the red room first", "F ( red_room & F ( green_room ) )"},
+  {"drone_plan", "reach the orange room , but first go up to the third floor", "F ( third_floor & F ( orange_room ) )"},
+  {"drone_plan", "visit the blue room before heading to landmark two", "F ( blue_room & F ( landmark_2 ) )"},
+  {"clean_up", "go to the blue room and afterwards to the green room", "F & B F C"},
+  {"clean_up", "enter the red room , then walk to the yellow room , then to the blue room", "F & R F & Y F B"},
+  {"clean_up", "walk into the green room once you have been to the red room", "F & R F C"},
+  {"clean_up", "head to the yellow room after the blue room", "F & B F Y"},
+  // via / through
+  {"drone_plan", "enter the orange room via the red room", "F ( red_room & F ( orange_room ) )"},
+  {"drone_plan", "pass through landmark two on the way to the yellow room", "F ( landmark_2 & F ( yellow_room ) )"},
+  {"drone_plan", "reach the first floor by flying through the green room", "F ( green_room & F ( first_floor ) )"},
+  {"drone_plan", "fly to landmark one , crossing the blue room", "F ( blue_room & F ( landmark_1 ) )"},
+  {"drone_plan", "get to the purple room by first visiting the second floor", "F ( second_floor & F ( purple_room ) )"},
+  {"drone_plan", "travel across the yellow room to reach landmark three", "F ( yellow_room & F ( landmark_3 ) )"},
+  {"clean_up", "cross the red room to get into the blue room", "F & R F B"},
+  {"clean_up", "go into the yellow room by way of the green room", "F & C F Y"},
+  {"clean_up", "reach the blue room through the yellow room", "F & Y F B"},
+  {"clean_up", "walk to the green room and be sure to pass the red room on the way", "F & R F C"},
+  // from ... to
+  {"drone_plan", "fly from the first floor to landmark two", "F ( first_floor & F ( landmark_2 ) )"},
+  {"clean_up", "go from the green room to the blue room", "F B"},
+  // either / or
+  {"drone_plan", "fly to the yellow room or the orange room", "F ( yellow_room | orange_room )"},
+  {"drone_plan", "pass through either landmark one or landmark two and then go to the red room", "F ( ( landmark_1 | landmark_2 ) & F ( red_room ) )"},
+  {"clean_up", "walk through the red room or the yellow room into the green room", "F & | R Y F C"},
+  {"clean_up", "go to the blue room by way of either the green or the yellow room", "F & | C Y F B"},
+  {"clean_up", "enter the yellow room or the blue room", "F | Y B"},
+  // both / and (no order stated)
+  {"drone_plan", "visit both landmark one and landmark three", "F ( landmark_1 ) & F ( landmark_3 )"},
+  {"clean_up", "visit the red room and the green room in any order", "& F R F C"},
+  // avoid until
+  {"drone_plan", "keep away from landmark two until you reach the purple room", "! ( landmark_2 ) U ( purple_room )"},
+  {"drone_plan", "stay out of the red room until you have been to the third floor", "! ( red_room ) U ( third_floor )"},
+  {"drone_plan", "do not enter the green room before reaching landmark one", "! ( green_room ) U ( landmark_1 )"},
+  {"drone_plan", "go to the blue room but do not pass landmark three first", "! ( landmark_3 ) U ( blue_room )"},
+  {"drone_plan", "on your way to the first floor do not fly through the orange room", "! ( orange_room ) U ( first_floor )"},
+  {"drone_plan", "reach landmark two without flying through the yellow room", "! ( yellow_room ) U ( landmark_2 )"},
+  {"drone_plan", "fly to the orange room avoiding landmark one . once you are in the orange room you may visit landmark one", "! ( landmark_1 ) U ( orange_room )"},
+  {"drone_plan", "reach the second floor while avoiding the blue room ; after that you are free to go to the blue room", "! ( blue_room ) U ( second_floor )"},
+  {"drone_plan", "go to landmark three . if you have reached landmark three you can head to the red room or stay there", "! ( red_room ) U ( landmark_3 )"},
+  {"drone_plan", "avoid the purple room until after you visit the yellow room", "! ( purple_room ) U ( yellow_room )"},
+  {"clean_up", "stay out of the yellow room until you get to the red room", "U ! Y R"},
+  {"clean_up", "do not go into the blue room until you have entered the green room", "U ! B C"},
+  // avoid (the drone domain writes it at the goal, CleanUp throughout)
+  {"drone_plan", "fly to the green room but never go near landmark two", "F ( green_room & ! landmark_2 )"},
+  {"drone_plan", "go to landmark one and avoid the orange room", "F ( landmark_1 & ! orange_room )"},
+  {"drone_plan", "always avoid the red room while flying to the third floor", "F ( third_floor & ! red_room )"},
+  {"drone_plan", "steer clear of the yellow room and head to landmark three", "F ( landmark_3 & ! yellow_room )"},
+  {"drone_plan", "never enter the blue room", "G ( ! blue_room )"},
+  {"clean_up", "go to the green room but stay away from the yellow room", "& F C G ! Y"},
+  {"clean_up", "walk to the red room without ever entering the blue room", "& F R G ! B"},
+  {"clean_up", "avoid the green room and go into the yellow room", "& F Y G ! C"},
+  {"clean_up", "go to the blue room and do not walk through the red room", "& F B G ! R"},
+  {"clean_up", "never enter the yellow room", "G ! Y"},
+  {"clean_up", "reach the green room and skip both the red and the blue room", "& F C & G ! R G ! B"},
+  // stay / maintain
+  {"drone_plan", "remain on the second floor while you fly to landmark one", "F ( landmark_1 ) & G ( second_floor )"},
+  {"drone_plan", "never leave the first floor and find the red room", "F ( red_room ) & G ( first_floor )"},
+  {"drone_plan", "go to landmark three , staying inside the purple room the whole time", "F ( landmark_3 ) & G ( purple_room )"},
+  {"drone_plan", "without stepping off the third floor , fly to the green room", "F ( green_room ) & G ( third_floor )"},
+  {"drone_plan", "do not move away from the second floor and visit the yellow room", "F ( yellow_room ) & G ( second_floor )"},
+  {"drone_plan", "fly to landmark two only through the first floor", "F ( landmark_2 ) & G ( first_floor )"},
+  {"drone_plan", "reach landmark one while keeping clear of the first floor and the third floor", "F ( landmark_1 ) & G ( second_floor )"},
+  {"drone_plan", "always remain in the orange room", "G ( orange_room )"},
+  {"clean_up", "stay in the blue room", "G B"},
+  // repeatedly
+  {"drone_plan", "keep visiting the red room forever", "G ( F ( red_room ) )"},
+  {"drone_plan", "patrol landmark one and landmark two repeatedly", "G ( F ( landmark_1 ) ) & G ( F ( landmark_2 ) )"},
+  // carrying an object (CleanUp's X and Z)
+  {"clean_up", "go to the red room and push the chair into the blue room", "F & R F X"},
+  {"clean_up", "walk to the red room , grab the chair and drag it to the green room", "F & R F Z"},
+  {"clean_up", "enter the red room , take the object and bring it to the purple room", "F & R F X"},
+  // the pick-and-place template
+  {"pick_and_place", "pick up every block and drop it in the bin", "G & U S ! A F A"},
+  {"pick_and_place", "put all the cubes into the crate", "G & U S ! A F A"},
+  {"pick_and_place", "collect every block except the yellow ones", "G & U S ! Y F Y"},
+  {"pick_and_place", "put every cube that is not red into the basket", "G & U S ! R F R"},
+  {"pick_and_place", "move all blocks other than the green ones into the bin", "G & U S ! C F C"},
+  {"pick_and_place", "ignore the blue cubes and put everything else in the box", "G & U S ! B F B"},
+  {"pick_and_place", "take all but the green blocks and place them in the crate", "G & U S ! C F C"},
+  {"pick_and_place", "sort every non yellow block into the bin", "G & U S ! Y F Y"},
+  {"pick_and_place", "grab the yellow , the blue and the green blocks and put them in the bin", "G & U S ! R F R"},
+  {"pick_and_place", "scan the table and bin each block you find", "G & U S ! A F A"},
+};
+// clang-format on
+
+const nlp::domain& load(const std::string& name) {
+  static std::map<std::string, nlp::domain> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    auto d = nlp::load_domain(name);
+    if (!d) throw std::runtime_error(d.error().what());
+    it = cache.emplace(name, *d).first;
+  }
+  return it->second;
+}
+
+const rules_translator& translator_for(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<rules_translator>> cache;
+  auto& t = cache[name];
+  if (!t) {
+    auto made = rules_translator::make(load(name));
+    if (!made) throw std::runtime_error(made.error().what());
+    t = std::move(*made);
+  }
+  return *t;
+}
+
+bool equivalent(ltl::formula a, ltl::formula b) {
+  if (a == b) return true;
+  auto eq = automata::equivalent(a, b);
+  return eq && eq->equivalent;
+}
+
+TEST(rules_translator, table) {
+  ASSERT_GE(std::size(cases), 80u);
+  for (const expectation& c : cases) {
+    const nlp::domain& d = load(c.domain);
+    auto want = ltl::parse_formula(c.formula, d.parse_options());
+    ASSERT_TRUE(want) << c.formula << ": " << want.error().what();
+    const nlp::translation tr = translator_for(c.domain).translate(c.instruction);
+    ASSERT_TRUE(tr.value.valid()) << c.domain << ": " << c.instruction << ": "
+                                  << (tr.failure ? tr.failure->what() : "") << "\n"
+                                  << tr.reasoning;
+    EXPECT_TRUE(equivalent(tr.value, *want))
+        << c.domain << ": " << c.instruction << "\n  want " << c.formula << "\n  got  " << tr.text
+        << "\n" << tr.reasoning;
+  }
+}
+
+TEST(rules_translator, output_is_in_the_domain_syntax_with_reasoning) {
+  const nlp::translation tr =
+      translator_for("drone_plan").translate("avoid landmark one until you reach the yellow room");
+  ASSERT_TRUE(tr.value.valid());
+  EXPECT_EQ(tr.text, "! ( landmark_1 ) U ( yellow_room )");
+  EXPECT_GT(tr.confidence, 0.5);
+  EXPECT_LE(tr.confidence, 1.0);
+  EXPECT_FALSE(tr.failure.has_value());
+  ASSERT_GE(tr.steps.size(), 4u);
+  EXPECT_EQ(tr.steps.front().kind, "roles");
+  EXPECT_EQ(tr.steps.back().kind, "check");
+  EXPECT_NE(tr.reasoning.find("destination"), std::string::npos) << tr.reasoning;
+  EXPECT_NE(tr.reasoning.find("avoid"), std::string::npos) << tr.reasoning;
+  const nlp::translation p =
+      translator_for("clean_up").translate("go through the red room to the green room");
+  EXPECT_EQ(p.text, "F & R F C");
+}
+
+TEST(rules_translator, no_answer_is_an_error_not_a_guess) {
+  const rules_translator& t = translator_for("drone_plan");
+  for (const char* s : {"", "   ", "hello there", "sing a song about the weather",
+                        "\xff\xfe broken bytes"}) {
+    const nlp::translation tr = t.translate(s);
+    EXPECT_FALSE(tr.value.valid()) << s << " -> " << tr.text;
+    ASSERT_TRUE(tr.failure.has_value()) << s;
+    EXPECT_EQ(tr.confidence, 0.0);
+    EXPECT_TRUE(tr.text.empty());
+  }
+  // Contradictory demands are caught by the checker.
+  const nlp::translation bad = t.translate("stay in the red room and never enter the red room");
+  EXPECT_FALSE(bad.value.valid()) << bad.text;
+  EXPECT_TRUE(bad.failure.has_value());
+}
+
+TEST(rules_translator, huge_input_does_not_crash) {
+  std::string big;
+  while (big.size() < 200'000) big += "go to the red room then ";
+  big += "go to the blue room";
+  const nlp::translation tr = translator_for("clean_up").translate(big);
+  EXPECT_TRUE(tr.value.valid() || tr.failure.has_value());
+}
+
+// A world the translator has never seen, given only as a domain file.
+constexpr const char* harbour_toml = R"toml(
+name = "harbour"
+syntax = "infix"
+style = "spot"
+[[proposition]]
+name = "north_pier"
+phrases = ["north pier"]
+[[proposition]]
+name = "fuel_dock"
+phrases = ["fuel dock", "gas dock"]
+[[proposition]]
+name = "lighthouse"
+[[proposition]]
+name = "boat_shed"
+phrases = ["boat shed", "shed"]
+[[proposition]]
+name = "customs"
+phrases = ["customs office", "customs"]
+)toml";
+
+const expectation harbour_cases[] = {
+    {"", "sail to the lighthouse", "F lighthouse"},
+    {"", "go to the fuel dock and then the north pier", "F (fuel_dock & F north_pier)"},
+    {"", "visit the customs office after the boat shed", "F (boat_shed & F customs)"},
+    {"", "reach the north pier via the lighthouse", "F (lighthouse & F north_pier)"},
+    {"", "head to the boat shed but never pass the fuel dock", "F boat_shed & G !fuel_dock"},
+    {"", "avoid the customs office until you reach the lighthouse", "!customs U lighthouse"},
+    {"", "go to the fuel dock or the boat shed", "F (fuel_dock | boat_shed)"},
+    {"", "visit both the lighthouse and the customs office", "F lighthouse & F customs"},
+    {"", "stay near the north pier", "G north_pier"},
+    {"", "keep visiting the lighthouse forever", "G F lighthouse"},
+    {"", "go to the shed without passing the lighthouse", "!lighthouse U boat_shed"},
+    {"", "go to the customs office , then the gas dock , then the north pier",
+     "F (customs & F (fuel_dock & F north_pier))"},
+};
+
+TEST(rules_translator, new_domain_from_a_file) {
+  auto d = nlp::parse_domain(harbour_toml, "harbour.toml");
+  ASSERT_TRUE(d) << d.error().what();
+  auto t = rules_translator::make(*d);
+  ASSERT_TRUE(t) << t.error().what();
+  std::size_t right = 0;
+  for (const expectation& c : harbour_cases) {
+    auto want = ltl::parse_formula(c.formula, d->parse_options());
+    ASSERT_TRUE(want) << c.formula;
+    const nlp::translation tr = (*t)->translate(c.instruction);
+    const bool ok = tr.value.valid() && equivalent(tr.value, *want);
+    EXPECT_TRUE(ok) << c.instruction << "\n  want " << c.formula << "\n  got  " << tr.text;
+    right += ok ? 1 : 0;
+  }
+  EXPECT_EQ(right, std::size(harbour_cases));
+}
+
+TEST(rules_translator, conventions_are_learned_from_examples) {
+  // The same world twice: without examples the natural reading; with examples that write
+  // "go to Y, avoiding X" at the goal, the translator adopts that reading.
+  std::string text = harbour_toml;
+  auto plain = nlp::parse_domain(text, "plain.toml");
+  ASSERT_TRUE(plain);
+  text += R"toml(
+[[example]]
+instruction = "go to the lighthouse but avoid the shed"
+formula = "F (lighthouse & !boat_shed)"
+[[example]]
+instruction = "sail to the customs office , avoiding the fuel dock"
+formula = "F (customs & !fuel_dock)"
+)toml";
+  auto taught = nlp::parse_domain(text, "taught.toml");
+  ASSERT_TRUE(taught) << taught.error().what();
+  auto a = rules_translator::make(*plain);
+  auto b = rules_translator::make(*taught);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ((*a)->domain_conventions().avoid, avoid_reading::always);
+  EXPECT_EQ((*b)->domain_conventions().avoid, avoid_reading::at_goal);
+  EXPECT_EQ((*b)->domain_conventions().avoid_origin, "examples");
+  const nlp::translation tr = (*b)->translate("go to the north pier and avoid the lighthouse");
+  EXPECT_EQ(tr.text, ltl::to_string(*ltl::parse_formula("F (north_pier & !lighthouse)",
+                                                        taught->parse_options())));
+}
+
+}  // namespace
+}  // namespace cottl::rules
