@@ -11,28 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common_backend.hpp"
 #include "common_input.hpp"
 #include "cottl/base/text.hpp"
 #include "cottl/ltl/print.hpp"
 #include "cottl/nlp/domain.hpp"
 #include "cottl/nlp/translation.hpp"
-#include "cottl/rules/translator.hpp"
 
 namespace cottl::cli {
 
 namespace {
-
-// The one place a backend is made: when the shared backend options (common_backend.hpp) land,
-// this becomes a call to make_translator(options, d).
-result<std::unique_ptr<nlp::translator>> make_backend(const std::string& backend,
-                                                      const nlp::domain& d) {
-  if (backend == "rules") {
-    COTTL_ASSIGN_OR_RETURN(auto t, rules::rules_translator::make(d));
-    return std::unique_ptr<nlp::translator>(std::move(t));
-  }
-  return fail(errc::invalid_input, "unknown backend '" + backend + "' (available: rules)",
-              "--backend");
-}
 
 nlohmann::json to_json(const nlp::translation& t, const input_line& in, bool numbered) {
   nlohmann::json j;
@@ -48,6 +36,18 @@ nlohmann::json to_json(const nlp::translation& t, const input_line& in, bool num
     j["steps"].push_back(std::move(o));
   }
   j["reasoning"] = t.reasoning;
+  if (!t.samples.empty()) {
+    j["samples"] = nlohmann::json::array();
+    for (const nlp::sample& s : t.samples) {
+      j["samples"].push_back(
+          {{"text", s.text}, {"formula", s.formula}, {"verdict", s.verdict}, {"tries", s.tries}});
+    }
+  }
+  if (t.tokens.requests > 0) {
+    j["usage"] = {{"requests", t.tokens.requests},
+                  {"prompt_tokens", t.tokens.prompt_tokens},
+                  {"completion_tokens", t.tokens.completion_tokens}};
+  }
   if (t.failure) {
     j["error"] = {{"code", to_string(t.failure->code)}, {"message", t.failure->message}};
   }
@@ -58,7 +58,8 @@ int run_translate(int argc, char** argv) {
   CLI::App app{"Translate planning instructions to LTL in the domain's syntax, showing the chain "
                "of thought (roles -> subgoals -> relations -> formula)",
                "cottl translate"};
-  std::string instruction, file, domain_name, backend = "rules";
+  std::string instruction, file, domain_name;
+  backend_options backend;
   bool json = false, explain = false;
   app.add_option("instruction", instruction, "the instruction to translate");
   app.add_option("-F,--file", file,
@@ -66,8 +67,7 @@ int run_translate(int argc, char** argv) {
                  "'instruction;gold' are accepted and the gold ignored");
   app.add_option("-d,--domain", domain_name, "built-in domain name or path to a domain file")
       ->required();
-  app.add_option("--backend", backend, "translator backend (rules: offline, the default)")
-      ->capture_default_str();
+  add_backend_options(app, backend);
   app.add_flag("--json", json,
                "one JSON object per input per line: formula (or null), confidence, steps, "
                "reasoning, error");
@@ -86,7 +86,7 @@ int run_translate(int argc, char** argv) {
     std::fprintf(stderr, "cottl translate: error: %s\n", d.error().what().c_str());
     return exit_error;
   }
-  auto t = make_backend(backend, *d);
+  auto t = make_translator(backend, *d);
   if (!t) {
     std::fprintf(stderr, "cottl translate: error: %s\n", t.error().what().c_str());
     return exit_error;
