@@ -435,11 +435,15 @@ labelling role_labeller::label(std::string_view instruction) const {
           inner_neg = true;
         }
       }
+      // "exit into X", "leave the hall to X": a preposition of destination after the verb of
+      // departure names where the motion ends, not where it starts.
+      const bool depart =
+          q.depart && !(q.last_verb == verb_kind::depart && q.prep_after_verb);
       if (inner_neg) {
         lab.role = role::avoid;
-      } else if (q.neg && (q.depart || q.away)) {
+      } else if (q.neg && (depart || q.away)) {
         lab.role = role::stay;
-      } else if (q.depart) {
+      } else if (depart) {
         lab.role = left_alone ? role::avoid : role::source;
       } else if (q.avoid) {
         lab.role = role::avoid;

@@ -67,6 +67,8 @@ const labelled cases[] = {
   {"clean_up", "go into the yellow room and wait there", "Y:destination"},
   {"clean_up", "move to the red room , grab the chair and drag it into the green room", "R:destination Z:destination"},
   {"clean_up", "leave the green room and walk to the blue room", "C:source B:destination"},
+  {"clean_up", "head into the green room and then leave it for the far door to the blue room", "C:destination B:destination"},
+  {"clean_up", "never exit into the red room", "R:avoid"},
   {"clean_up", "make it to the blue room while avoiding red", "B:destination R:avoid"},
   // pick_and_place
   {"pick_and_place", "pick up every block except the red ones", "R:avoid"},
