@@ -132,6 +132,8 @@ struct cues {
   bool neg = false, avoid = false, maintain = false, depart = false, within = false;
   bool path = false, source = false, only_path = false, always = false, destination_prep = false;
   bool only = false, route = false, away = false;
+  /// "from <words> to X": the source phrase ended before X, which the "to" introduces.
+  bool source_closed = false;
   verb_kind last_verb = verb_kind::none;
   bool prep_after_verb = false;
 };
@@ -156,6 +158,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       c.depart = true;
     }
     if (w == "away" && next == "from") c.avoid = true;
+    // "the opposite of X", "the reverse of X": anything but X.
+    if ((w == "opposite" || w == "reverse") && next == "of") c.avoid = true;
     if (detail::is_within_preposition(w)) c.within = true;
     if (w == "only") c.only = true;
     if (c.only && (w == "in" || w == "on" || w == "inside")) c.within = true;
@@ -164,7 +168,10 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       c.path = true;
       if (i > from && r.is(i - 1, "only")) c.only_path = true;
     }
-    if (w == "from") c.source = true;
+    if (w == "from") {
+      c.source = true;
+      c.source_closed = false;
+    }
     // "by (first) visiting X": the means of a motion is a waypoint.
     if (w == "by") {
       std::size_t j = i + 1;
@@ -185,6 +192,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                w == "towards" || w == "toward" || w == "at") {
       c.prep_after_verb = true;
       c.destination_prep = true;
+      if (c.source) c.source_closed = true;
     }
   }
   return c;
@@ -453,7 +461,7 @@ labelling role_labeller::label(std::string_view instruction) const {
         lab.role = role::stay;
       } else if (q.path) {
         lab.role = role::path;
-      } else if (q.source) {
+      } else if (q.source && !q.source_closed) {
         lab.role = role::source;
       } else if ((q.last_verb == verb_kind::take || q.last_verb == verb_kind::put ||
                   q.last_verb == verb_kind::carry || q.last_verb == verb_kind::perceive) &&

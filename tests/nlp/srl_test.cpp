@@ -69,6 +69,8 @@ const labelled cases[] = {
   {"clean_up", "leave the green room and walk to the blue room", "C:source B:destination"},
   {"clean_up", "head into the green room and then leave it for the far door to the blue room", "C:destination B:destination"},
   {"clean_up", "never exit into the red room", "R:avoid"},
+  {"clean_up", "walk from the hall you are in to the yellow room", "Y:destination"},
+  {"clean_up", "take the reverse of the blue room on the way to the green room", "B:avoid C:destination"},
   {"clean_up", "make it to the blue room while avoiding red", "B:destination R:avoid"},
   // pick_and_place
   {"pick_and_place", "pick up every block except the red ones", "R:avoid"},
