@@ -354,7 +354,10 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
         case role::path:
         case role::theme: {
           const formula a = formula::ap(r->proposition);
-          if (r->disjoined && goals.size() > first_goal) {
+          const bool alternative =
+              r->disjoined || (c.path_and_either && r->coordinated && r->role == role::path &&
+                               goals.size() > first_goal && goals.back().kind == role::path);
+          if (alternative && goals.size() > first_goal) {
             goals.back().f = formula::disj(goals.back().f, a);
             goals.back().text += " or " + r->text;
           } else if (r->coordinated && goals.size() > first_goal && r->role == role::destination &&

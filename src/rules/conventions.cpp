@@ -35,14 +35,14 @@ result<bool> read_bool(const nlp::domain& d, std::string_view key, const std::st
 
 result<conventions> read_conventions(const nlp::domain& d) {
   conventions c;
-  static const char* known[] = {"avoid", "avoid_route", "source", "regions", "ordered_and", "task_template", "task_slot",
-                                "task_default"};
+  static const char* known[] = {"avoid", "avoid_route", "source", "regions", "ordered_and", "path_and", "task_template",
+                                "task_slot", "task_default"};
   for (const auto& [key, value] : d.conventions) {
     if (std::none_of(std::begin(known), std::end(known),
                      [&key](const char* k) { return key == k; })) {
       return fail(errc::invalid_input,
-                  "unknown convention (known: avoid, avoid_route, source, regions, ordered_and, task_template, task_slot, "
-                  "task_default)",
+                  "unknown convention (known: avoid, avoid_route, source, regions, ordered_and, path_and, "
+                  "task_template, task_slot, task_default)",
                   where(d, key));
     }
   }
@@ -76,6 +76,13 @@ result<conventions> read_conventions(const nlp::domain& d) {
   if (const std::string* v = get("ordered_and")) {
     COTTL_ASSIGN_OR_RETURN(c.ordered_and, read_bool(d, "ordered_and", *v));
     c.ordered_and_origin = "domain";
+  }
+  if (const std::string* v = get("path_and")) {
+    if (*v != "all" && *v != "either") {
+      return fail(errc::invalid_input, "expected \"all\" or \"either\", got \"" + *v + "\"",
+                  where(d, "path_and"));
+    }
+    c.path_and_either = *v == "either";
   }
   if (const std::string* v = get("task_slot")) c.task_slot = *v;
   const std::vector<std::string> names = d.proposition_names();

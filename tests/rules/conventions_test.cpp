@@ -20,6 +20,7 @@ TEST(conventions, defaults_are_the_natural_readings) {
   ASSERT_TRUE(c) << c.error().what();
   EXPECT_EQ(c->avoid, avoid_reading::always);
   EXPECT_FALSE(c->ordered_and);
+  EXPECT_FALSE(c->path_and_either);
   EXPECT_FALSE(c->task_template.valid());
   EXPECT_EQ(c->avoid_origin, "default");
 }
@@ -27,12 +28,14 @@ TEST(conventions, defaults_are_the_natural_readings) {
 TEST(conventions, read_from_the_domain) {
   auto c = read_conventions(small({{"avoid", "at_goal"},
                                    {"ordered_and", "true"},
+                                   {"path_and", "either"},
                                    {"task_template", "G & U S ! slot F slot"},
                                    {"task_default", "A"}}));
   ASSERT_TRUE(c) << c.error().what();
   EXPECT_EQ(c->avoid, avoid_reading::at_goal);
   EXPECT_EQ(c->avoid_origin, "domain");
   EXPECT_TRUE(c->ordered_and);
+  EXPECT_TRUE(c->path_and_either);
   ASSERT_TRUE(c->task_template.valid());
   EXPECT_EQ(c->task_default, "A");
 }
@@ -41,6 +44,7 @@ TEST(conventions, errors_name_the_key) {
   for (const auto& [key, value] : std::map<std::string, std::string>{
            {"avoid", "sometimes"},
            {"ordered_and", "maybe"},
+           {"path_and", "both"},
            {"task_template", "G & U S"},
            {"task_default", "Q"},
            {"no_such_key", "x"}}) {

@@ -32,6 +32,10 @@ const expectation cases[] = {
   {"clean_up", "walk into the yellow room", "F Y"},
   {"clean_up", "head over to the red area", "F R"},
   {"clean_up", "get yourself to the green room", "F C"},
+  {"clean_up", "pass through the yellow and green rooms on the way to the blue room", "F & | Y C F B"},
+  {"clean_up", "walk into the red room and exit into the yellow room", "F & R F Y"},
+  {"clean_up", "go through the opposite of the blue room to the yellow room", "& F Y G ! B"},
+  {"clean_up", "walk from wherever you are to the green room", "F C"},
   // ordered visits
   {"drone_plan", "visit the red room and then land on the second floor", "F ( red_room & F ( second_floor ) )"},
   {"drone_plan", "fly to landmark one , next to the orange room , and finally to the green room", "F ( landmark_1 & F ( orange_room & F ( green_room ) ) )"},

@@ -36,6 +36,9 @@ struct conventions {
   std::vector<std::string> regions;
   /// Key `ordered_and`: "visit A and B" visits them in the order written (default: any order).
   bool ordered_and = false;
+  /// Key `path_and`: "all" (default: "through A and B" passes through both) or "either"
+  /// (waypoints joined by "and" are alternative routes: through A or through B).
+  bool path_and_either = false;
   /// Key `task_template`: the domain's recurring task shape, in the domain's syntax, with the
   /// placeholder proposition `task_slot` where the task's exception goes
   /// (e.g. `G & U S ! slot F slot`). Null when the domain has none.
