@@ -160,6 +160,33 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     }
   }
 
+  // A goal whose proposition implies another one (an object that starts in some room: moving
+  // it means going there first) is preceded by that one, unless the instruction names it.
+  for (std::size_t i = 0; i < roles.size(); ++i) {
+    if (roles[i].role != role::destination) continue;
+    const nlp::proposition* prop = nullptr;
+    for (const nlp::proposition& q : d.propositions) {
+      if (q.name == roles[i].proposition) prop = &q;
+    }
+    if (prop == nullptr) continue;
+    for (const std::string& before : prop->implies) {
+      const bool named = std::any_of(roles.begin(), roles.end(), [&](const nlp::role_label& r) {
+        return r.proposition == before;
+      });
+      if (named) continue;
+      nlp::role_label pre = roles[i];
+      pre.proposition = before;
+      pre.text = before + " (implied by " + roles[i].proposition + ")";
+      pre.coordinated = false;
+      pre.disjoined = false;
+      p.steps.push_back({.kind = "roles",
+                         .text = roles[i].proposition + " implies " + before + ": reached first",
+                         .formula = ""});
+      roles.insert(roles.begin() + static_cast<std::ptrdiff_t>(i), pre);
+      ++i;
+    }
+  }
+
   // Regions (exactly one holds at a time): "only through a region" is staying in it.
   auto is_region = [&c](const std::string& n) {
     return std::find(c.regions.begin(), c.regions.end(), n) != c.regions.end();
