@@ -145,7 +145,8 @@ bool is_filler(std::string_view w) {
 bool is_object_noun(std::string_view w) {
   static const set s = {"chair", "chairs", "object", "objects", "item", "items", "thing",
                         "things", "block", "blocks", "cube", "cubes", "ball", "balls", "package",
-                        "parcel", "crate", "stool", "toy", "it", "them", "bag"};
+                        "parcel", "crate", "stool", "toy", "it", "them", "bag", "box",
+                        "boxes"};
   return in(s, w);
 }
 

@@ -37,6 +37,7 @@ const expectation cases[] = {
   {"clean_up", "go through the opposite of the blue room to the yellow room", "& F Y G ! B"},
   {"clean_up", "walk from wherever you are to the green room", "F C"},
   {"clean_up", "shove the stool over into the green room", "F & R F Z"},
+  {"clean_up", "push the box to the blue room", "F & R F X"},
   // ordered visits
   {"drone_plan", "visit the red room and then land on the second floor", "F ( red_room & F ( second_floor ) )"},
   {"drone_plan", "fly to landmark one , next to the orange room , and finally to the green room", "F ( landmark_1 & F ( orange_room & F ( green_room ) ) )"},
