@@ -443,6 +443,20 @@ labelling role_labeller::label(std::string_view instruction) const {
           inner_neg = true;
         }
       }
+      // "(any) other (colour) than X", "all but X": everything except X.
+      {
+        std::size_t j = m.first;
+        while (j > cl.first && (r.is(j - 1, "the") || r.is(j - 1, "a"))) --j;
+        if (j > cl.first && r.is(j - 1, "than")) {
+          for (std::size_t k = j - 1; k > cl.first && k + 4 > j; --k) {
+            if (r.is(k - 1, "other") || r.is(k - 1, "rather")) inner_neg = true;
+          }
+        }
+        if (j >= cl.first + 2 && r.is(j - 1, "but") &&
+            (r.is(j - 2, "all") || r.is(j - 2, "anything") || r.is(j - 2, "everything"))) {
+          inner_neg = true;
+        }
+      }
       // "exit into X", "leave the hall to X": a preposition of destination after the verb of
       // departure names where the motion ends, not where it starts.
       const bool depart =

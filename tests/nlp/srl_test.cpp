@@ -74,6 +74,7 @@ const labelled cases[] = {
   {"clean_up", "make it to the blue room while avoiding red", "B:destination R:avoid"},
   // pick_and_place
   {"pick_and_place", "pick up every block except the red ones", "R:avoid"},
+  {"pick_and_place", "when a cube has any other colour than green put it in the bin", "C:avoid"},
   {"pick_and_place", "grab the green block and put it in the bin", ""},
   {"pick_and_place", "collect the blue cubes and drop them into the crate", ""},
   {"pick_and_place", "put every cube that is not yellow in the basket", "Y:avoid"},
