@@ -294,6 +294,29 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
       }
     }
     if (slot.empty()) {
+      // An exception stated as a condition: "if the block is X, do not take it / ignore it".
+      // The word naming X is the one the domain reads as an exception once negated.
+      for (const nlp::predicate& pr : l.predicates) {
+        const bool rejects =
+            pr.frame == "avoid-52" ||
+            (pr.negated && (pr.frame == "get-13.5.1" || pr.frame == "put-9.1" ||
+                            pr.frame == "carry-11.4"));
+        const nlp::link k = l.clauses[pr.clause].link;
+        if (!rejects || !(k == nlp::link::condition || k == nlp::link::once ||
+                          k == nlp::link::whenever)) {
+          continue;
+        }
+        for (std::size_t i = l.clauses[pr.clause].first; i < pr.token && slot.empty(); ++i) {
+          const nlp::grounding gg = g.ground("not " + l.ground.tokens[i].norm);
+          if (gg.mentions.size() == 1 && is_candidate(gg.mentions[0].proposition)) {
+            slot = gg.mentions[0].proposition;
+            why = l.ground.tokens[i].text + " is excepted by a condition";
+          }
+        }
+        if (!slot.empty()) break;
+      }
+    }
+    if (slot.empty()) {
       // The domain's grounding may imply the exception ("every colour but red is named").
       for (const std::string& n : l.ground.implied) {
         if (is_candidate(n)) {

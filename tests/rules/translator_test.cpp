@@ -119,6 +119,8 @@ const expectation cases[] = {
   // the pick-and-place template
   {"pick_and_place", "pick up every block and drop it in the bin", "G & U S ! A F A"},
   {"pick_and_place", "put all the cubes into the crate", "G & U S ! A F A"},
+  {"pick_and_place", "scan the table and when a block is blue do not take it", "G & U S ! B F B"},
+  {"pick_and_place", "sweep the table and if a cube is yellow ignore it", "G & U S ! Y F Y"},
   {"pick_and_place", "collect every block except the yellow ones", "G & U S ! Y F Y"},
   {"pick_and_place", "put every cube that is not red into the basket", "G & U S ! R F R"},
   {"pick_and_place", "move all blocks other than the green ones into the bin", "G & U S ! C F C"},
