@@ -80,8 +80,8 @@ void check_floor(const std::string& name, double floor) {
 }
 
 TEST(dev_accuracy, drone_plan) { check_floor("drone_plan", 0.92); }
-TEST(dev_accuracy, clean_up) { check_floor("clean_up", 0.90); }
-TEST(dev_accuracy, pick_and_place) { check_floor("pick_and_place", 0.92); }
+TEST(dev_accuracy, clean_up) { check_floor("clean_up", 0.97); }
+TEST(dev_accuracy, pick_and_place) { check_floor("pick_and_place", 0.95); }
 
 }  // namespace
 }  // namespace cottl::rules
