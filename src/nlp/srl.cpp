@@ -561,7 +561,16 @@ labelling role_labeller::label(std::string_view instruction) const {
       continue;
     }
     for (std::size_t i = p.token + 1; i < n && i < p.token + 5; ++i) {
-      if (r.mention(i) >= 0 || r.word(i) == "to" || r.word(i) == "into") break;
+      if (r.mention(i) >= 0) {
+        // "the yellow (colour) object": a mention describing the object, then its noun.
+        std::size_t j = out.ground.mentions[static_cast<std::size_t>(r.mention(i))].last;
+        if (r.is(j, "color") || r.is(j, "colour") || r.is(j, "colored") || r.is(j, "coloured")) ++j;
+        if (j < n && detail::is_object_noun(r.word(j)) && r.word(j) != "it" && r.word(j) != "them") {
+          out.objects.emplace_back(j, std::string(r.word(j)));
+        }
+        break;
+      }
+      if (r.word(i) == "to" || r.word(i) == "into") break;
       if (detail::is_object_noun(r.word(i)) && r.word(i) != "it" && r.word(i) != "them") {
         out.objects.emplace_back(i, std::string(r.word(i)));
         break;

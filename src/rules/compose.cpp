@@ -403,6 +403,13 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
         case role::destination:
         case role::path:
         case role::theme: {
+          // "take the yellow (colour) object": a word describing the object, not a place.
+          if (r->role == role::theme &&
+              std::any_of(l.objects.begin(), l.objects.end(), [&](const auto& o) {
+                return o.first >= r->last && o.first <= r->last + 1;
+              })) {
+            break;
+          }
           const formula a = formula::ap(r->proposition);
           const bool alternative =
               r->disjoined || (c.path_and_either && r->coordinated && r->role == role::path &&

@@ -38,6 +38,7 @@ const expectation cases[] = {
   {"clean_up", "walk from wherever you are to the green room", "F C"},
   {"clean_up", "shove the stool over into the green room", "F & R F Z"},
   {"clean_up", "push the box to the blue room", "F & R F X"},
+  {"clean_up", "pick up the blue colored chair and bring it to the green room", "F & R F Z"},
   // ordered visits
   {"drone_plan", "visit the red room and then land on the second floor", "F ( red_room & F ( second_floor ) )"},
   {"drone_plan", "fly to landmark one , next to the orange room , and finally to the green room", "F ( landmark_1 & F ( orange_room & F ( green_room ) ) )"},
