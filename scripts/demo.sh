@@ -21,7 +21,7 @@ done
 
 say "Translate CleanUp and pick-and-place instructions (prefix notation)"
 for instruction in \
-  "go through the blue room into the green room" \
+  "pass through the blue room to reach the green room" \
   "enter the red room but stay out of the yellow room"; do
   printf '\n> %s\n' "$instruction"
   "$cottl" translate --domain clean_up --explain "$instruction" || true

@@ -210,7 +210,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   const auto& mentions = out.ground.mentions;
 
   // 1. Clauses: sentence punctuation, connectives, "and"/"or" before a verb, and a bare verb
-  // right after a mention ("go to the red room go to the blue room").
+  // right after a mention ("go to the red room go into the blue room").
   {
     clause current{.first = 0, .last = 0, .link = link::none, .cue = {}};
     auto close = [&](std::size_t at, link next_link, std::string cue) {

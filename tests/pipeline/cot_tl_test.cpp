@@ -74,7 +74,7 @@ TEST(CotTl, RepromptsWithTheCheckersMessageAndVotes) {
   const auto d = cottl::testing::rooms_domain();
   const auto t = make_llm_translator(d, http_backend(server), options());
   EXPECT_EQ(t->name(), "openai");
-  const auto r = t->translate("go to the red room and then the blue room");
+  const auto r = t->translate("head to the red room and after that the blue room");
   ASSERT_FALSE(r.failure) << r.failure->what();
 
   const auto reqs = server.requests();
@@ -88,7 +88,7 @@ TEST(CotTl, RepromptsWithTheCheckersMessageAndVotes) {
   ASSERT_EQ(first.size(), 2u);
   EXPECT_NE(first[0]["content"].get<std::string>().find("red_room"), std::string::npos);
   const std::string query = first[1]["content"].get<std::string>();
-  EXPECT_NE(query.find("Instruction: go to the red room and then the blue room\nRoles: "), std::string::npos);
+  EXPECT_NE(query.find("Instruction: head to the red room and after that the blue room\nRoles: "), std::string::npos);
 
   // Re-prompt: the original prompt, the rejected answer, the checker's message.
   for (std::size_t i = 1; i < reqs.size(); ++i) {
@@ -211,7 +211,7 @@ TEST(CotTl, ReplayReproducesARecordedRunExactly) {
                     ("cottl_pipeline_run_" + std::to_string(::getpid()) + ".jsonl");
   std::filesystem::remove(file);
   const auto d = cottl::testing::rooms_domain();
-  const std::vector<std::string> instructions = {"go to the red room and then the blue room",
+  const std::vector<std::string> instructions = {"head to the red room and after that the blue room",
                                                  "visit the blue room"};
   std::vector<nlohmann::json> live;
   {

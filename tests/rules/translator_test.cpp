@@ -191,7 +191,7 @@ TEST(rules_translator, output_is_in_the_domain_syntax_with_reasoning) {
   EXPECT_NE(tr.reasoning.find("destination"), std::string::npos) << tr.reasoning;
   EXPECT_NE(tr.reasoning.find("avoid"), std::string::npos) << tr.reasoning;
   const nlp::translation p =
-      translator_for("clean_up").translate("go through the red room to the green room");
+      translator_for("clean_up").translate("walk through the red room to the green room");
   EXPECT_EQ(p.text, "F & R F C");
 }
 
