@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common_formula.hpp"
 #include "common_input.hpp"
 #include "cottl/automata/check.hpp"
 #include "cottl/base/text.hpp"
@@ -107,42 +108,33 @@ int run_check(int argc, char** argv) {
                "counterexample). Exit 0 when it parses, is satisfiable and uses only known "
                "propositions; 1 when unsatisfiable or with unknown propositions; 2 on error.",
                "cottl check"};
-  std::string formula_text, file, syntax_name = "infix", aps;
-  std::size_t max_states = automata::limits{}.max_states;
-  long long timeout_ms = automata::limits{}.time.count();
+  std::string formula_text, file;
+  formula_options fo;
   check_settings s;
   app.add_option("formula", formula_text, "the formula");
   app.add_option("-F,--file", file,
                  "read formulas from FILE ('-' = stdin), one a line; dataset lines "
                  "'instruction;formula' are accepted (the formula is after the last ';')");
-  app.add_option("--syntax", syntax_name, "formula syntax: infix (Spot), prefix (Polish) or auto")
-      ->capture_default_str();
-  app.add_option("--aps", aps,
-                 "comma-separated known proposition names; others are reported as unknown. "
-                 "Known names win over operator letters and may contain spaces");
+  add_formula_options(app, fo,
+                      "comma-separated known proposition names; others are reported as unknown. "
+                      "Known names win over operator letters and may contain spaces",
+                      "state bound of each search", "time bound per search, milliseconds");
   app.add_flag("--json", s.json,
                "one JSON object per formula per line: formula, parsed, propositions, unknown, "
                "satisfiable, valid, witness, counterexample");
-  app.add_option("--max-states", max_states, "state bound of each search")->capture_default_str();
-  app.add_option("--timeout-ms", timeout_ms, "time bound per search, milliseconds")
-      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? exit_ok : exit_error;
   }
-  auto syn = ltl::syntax_from_string(syntax_name);
-  if (!syn) {
-    std::fprintf(stderr, "cottl check: error: --syntax: %s\n", syn.error().message.c_str());
+  auto po = parse_options_of(fo);
+  if (!po) {
+    std::fprintf(stderr, "cottl check: error: %s\n", po.error().what().c_str());
     return exit_error;
   }
-  s.parse.notation = *syn;
-  s.aps_given = !aps.empty();
-  for (const std::string_view p : split(aps, ',')) {
-    if (!trim(p).empty()) s.parse.propositions.emplace_back(trim(p));
-  }
-  s.bounds.max_states = max_states;
-  s.bounds.time = std::chrono::milliseconds(timeout_ms);
+  s.parse = std::move(*po);
+  s.aps_given = !fo.aps.empty();
+  s.bounds = limits_of(fo);
   if (formula_text.empty() == file.empty()) {
     std::fprintf(stderr, "cottl check: error: give either a formula or -F FILE\n");
     return exit_error;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common_formula.hpp"
 #include "common_input.hpp"
 #include "cottl/automata/check.hpp"
 #include "cottl/base/text.hpp"
@@ -81,42 +82,33 @@ int run_equiv(int argc, char** argv) {
                "differ, print a lasso word prefix (loop)^w on which exactly one holds. Exit 0 "
                "equivalent, 1 not equivalent, 2 error.",
                "cottl equiv"};
-  std::string left, right, file, syntax_name = "infix", aps;
-  std::size_t max_states = automata::limits{}.max_states;
-  long long timeout_ms = automata::limits{}.time.count();
+  std::string left, right, file;
+  formula_options fo;
   equiv_settings s;
   app.add_option("left", left, "the first formula");
   app.add_option("right", right, "the second formula");
   app.add_option("-F,--file", file,
                  "read pairs from FILE ('-' = stdin), one a line: the two formulas separated by "
                  "a TAB; one result a line (blank lines skipped)");
-  app.add_option("--syntax", syntax_name, "formula syntax: infix (Spot), prefix (Polish) or auto")
-      ->capture_default_str();
-  app.add_option("--aps", aps,
-                 "comma-separated proposition names; they win over operator letters (R, X, F "
-                 "may be propositions) and may contain spaces");
+  add_formula_options(app, fo,
+                      "comma-separated proposition names; they win over operator letters (R, X, "
+                      "F may be propositions) and may contain spaces",
+                      "state bound of the search", "time bound per pair, milliseconds");
   app.add_flag("--json", s.json,
                "one JSON object per pair per line: left, right, equivalent, and when false "
                "witness {prefix, loop, text} and holds_on (left|right)");
-  app.add_option("--max-states", max_states, "state bound of the search")->capture_default_str();
-  app.add_option("--timeout-ms", timeout_ms, "time bound per pair, milliseconds")
-      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? exit_ok : exit_error;
   }
-  auto syn = ltl::syntax_from_string(syntax_name);
-  if (!syn) {
-    std::fprintf(stderr, "cottl equiv: error: --syntax: %s\n", syn.error().message.c_str());
+  auto po = parse_options_of(fo);
+  if (!po) {
+    std::fprintf(stderr, "cottl equiv: error: %s\n", po.error().what().c_str());
     return exit_error;
   }
-  s.parse.notation = *syn;
-  for (const std::string_view p : split(aps, ',')) {
-    if (!trim(p).empty()) s.parse.propositions.emplace_back(trim(p));
-  }
-  s.bounds.max_states = max_states;
-  s.bounds.time = std::chrono::milliseconds(timeout_ms);
+  s.parse = std::move(*po);
+  s.bounds = limits_of(fo);
   if (file.empty()) {
     if (left.empty() || right.empty()) {
       std::fprintf(stderr, "cottl equiv: error: give two formulas, or -F FILE\n");
