@@ -25,15 +25,6 @@ namespace cottl::cli {
 
 namespace {
 
-nlohmann::json word_json(const ltl::lasso& w) {
-  auto letters = [](const std::vector<ltl::letter>& ls) {
-    nlohmann::json a = nlohmann::json::array();
-    for (const ltl::letter& l : ls) a.push_back(std::vector<std::string>(l.begin(), l.end()));
-    return a;
-  };
-  return {{"prefix", letters(w.prefix)}, {"loop", letters(w.loop)}, {"text", ltl::to_string(w)}};
-}
-
 struct check_settings {
   ltl::parse_options parse;
   bool aps_given = false;

@@ -31,4 +31,13 @@ automata::limits limits_of(const formula_options& o) {
                           .time = std::chrono::milliseconds(o.timeout_ms)};
 }
 
+nlohmann::json word_json(const ltl::lasso& w) {
+  auto letters = [](const std::vector<ltl::letter>& ls) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const ltl::letter& l : ls) a.push_back(std::vector<std::string>(l.begin(), l.end()));
+    return a;
+  };
+  return {{"prefix", letters(w.prefix)}, {"loop", letters(w.loop)}, {"text", ltl::to_string(w)}};
+}
+
 }  // namespace cottl::cli

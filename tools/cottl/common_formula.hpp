@@ -1,14 +1,17 @@
 #pragma once
 // Options shared by the subcommands that read formulas and run the automata engine
-// (check, equiv, automaton): --syntax, --aps, --max-states, --timeout-ms.
+// (check, equiv, automaton): --syntax, --aps, --max-states, --timeout-ms, and the JSON form of
+// the witness words they print.
 
 #include <string>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "cottl/automata/tgba.hpp"
 #include "cottl/base/error.hpp"
+#include "cottl/ltl/lasso.hpp"
 #include "cottl/ltl/parse.hpp"
 
 namespace cottl::cli {
@@ -30,5 +33,8 @@ void add_formula_options(CLI::App& app, formula_options& o, std::string_view aps
 
 /// The automata bounds the flags describe.
 [[nodiscard]] automata::limits limits_of(const formula_options& o);
+
+/// A lasso word as JSON: {"prefix": [[names]...], "loop": [...], "text": "{a} ({})^w"}.
+[[nodiscard]] nlohmann::json word_json(const ltl::lasso& w);
 
 }  // namespace cottl::cli
