@@ -64,6 +64,10 @@ const std::unordered_set<std::string_view>& function_words() {
       // positions: "on top of", "in front of" name no place alone
       "front", "top", "bottom", "side", "middle", "center", "edge", "upper", "lower", "inner",
       "outer", "highest", "lowest", "ground",
+      // generic nouns of time, place and manner: "at some point", "a lot", "in any order"
+      "point", "time", "times", "moment", "day", "today", "place", "spot", "part", "area",
+      "zone", "location", "position", "lot", "order", "sequence", "route", "path", "trip",
+      "visit", "thing", "things", "bit", "rest", "kind",
   };
   return words;
 }

@@ -88,6 +88,15 @@ class reader {
     return false;
   }
   [[nodiscard]] bool is(std::size_t i, std::string_view w) const { return word(i) == w; }
+  // "through", "via", …, and "though" right after a verb of motion ("going though the green
+  // room"): a conjunction never follows its verb directly, so that is a misspelt "through".
+  [[nodiscard]] bool path_preposition(std::size_t i) const {
+    const std::string_view w = word(i);
+    if (detail::is_path_preposition(w)) return true;
+    if (w != "though" || i == 0) return false;
+    const verb_kind k = verb(i - 1).kind;
+    return k == verb_kind::motion || k == verb_kind::traverse;
+  }
 
  private:
   const grounding& g_;
@@ -131,7 +140,7 @@ bool is_clause_prefix(std::string_view w) {
 struct cues {
   bool neg = false, avoid = false, maintain = false, depart = false, within = false;
   bool path = false, source = false, only_path = false, always = false, destination_prep = false;
-  bool only = false, route = false, away = false;
+  bool only = false, route = false, away = false, emphatic_always = false;
   /// "from <words> to X": the source phrase ended before X, which the "to" introduces.
   bool source_closed = false;
   verb_kind last_verb = verb_kind::none;
@@ -143,7 +152,15 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
   for (std::size_t i = from; i < to; ++i) {
     const std::string_view w = r.word(i);
     if (r.negator(i)) c.neg = true;
-    if (detail::is_always_adverb(w)) c.always = true;
+    if (detail::is_always_adverb(w)) {
+      // "always avoid going through X": the "always" of a plain imperative is emphasis; for an
+      // avoided route it does not widen the route to the whole run.
+      if (w == "always" && r.verb(i + 1).kind == verb_kind::avoid) {
+        c.emphatic_always = true;
+      } else {
+        c.always = true;
+      }
+    }
     if (w == "never") c.neg = true;
     const detail::verb_entry v = r.verb(i);
     const std::string_view next = r.word(i + 1);
@@ -163,7 +180,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     if (detail::is_within_preposition(w)) c.within = true;
     if (w == "only") c.only = true;
     if (c.only && (w == "in" || w == "on" || w == "inside")) c.within = true;
-    if (detail::is_path_preposition(w) || v.kind == verb_kind::traverse ||
+    if (r.path_preposition(i) || v.kind == verb_kind::traverse ||
         (w == "by" && next == "way")) {
       c.path = true;
       if (i > from && r.is(i - 1, "only")) c.only_path = true;
@@ -179,7 +196,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       const verb_kind k = r.verb(j).kind;
       if (k == verb_kind::motion || k == verb_kind::traverse) c.path = true;
     }
-    if (detail::is_path_preposition(w) ||
+    // "without touching X" forbids contact, not a route: an avoid like "avoiding X".
+    if ((r.path_preposition(i) && w != "touching") ||
         (v.kind == verb_kind::traverse && std::string_view(v.lemma) != "touch")) {
       c.route = true;
     }
@@ -198,6 +216,42 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
   return c;
 }
 
+// Pronouns for the place named last: "through it", "past it" (a waypoint), "stay there",
+// "remain here", "stay put", "never leave it" (where one already is).
+void resolve_pronouns(grounding& g) {
+  auto& ms = g.mentions;
+  auto refers = [&g](std::size_t i) {
+    const std::string_view w = g.tokens[i].norm;
+    const std::string_view prev = g.tokens[i - 1].norm;
+    if (w == "it" && detail::is_path_preposition(prev)) return true;
+    const detail::verb_kind k = detail::lookup_verb(g.tokens[i - 1]).kind;
+    if (k == detail::verb_kind::maintain) return w == "there" || w == "here" || w == "put";
+    if (k == detail::verb_kind::depart) return w == "it" || w == "there" || w == "here";
+    return false;
+  };
+  for (std::size_t i = 1; i < g.tokens.size(); ++i) {
+    if (!refers(i)) continue;
+    bool inside = false;
+    for (const mention& m : ms) inside = inside || (m.first <= i && i < m.last);
+    if (inside) continue;
+    const mention* last = nullptr;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      if (ms[k].last <= i) {
+        last = &ms[k];
+        at = k + 1;
+      }
+    }
+    if (last == nullptr) continue;
+    mention m = *last;
+    m.first = i;
+    m.last = i + 1;
+    m.text = g.tokens[i].text + " (" + last->text + ")";
+    m.phrase = "it";
+    ms.insert(ms.begin() + static_cast<std::ptrdiff_t>(at), std::move(m));
+  }
+}
+
 }  // namespace
 
 role_labeller::role_labeller(const domain& d) : grounder_(d) {}
@@ -205,6 +259,7 @@ role_labeller::role_labeller(const domain& d) : grounder_(d) {}
 labelling role_labeller::label(std::string_view instruction) const {
   labelling out;
   out.ground = grounder_.ground(instruction);
+  resolve_pronouns(out.ground);
   const reader r(out.ground);
   const std::size_t n = r.size();
   const auto& mentions = out.ground.mentions;
@@ -251,8 +306,21 @@ labelling role_labeller::label(std::string_view instruction) const {
         current.first = i + 1;
         continue;
       }
+      // "every time", "each time", "any time": whenever.
+      if ((w == "every" || w == "each" || w == "any") && r.is(i + 1, "time") &&
+          r.mention(i + 2) < 0 && i + 2 < n && !detail::is_punctuation(r.word(i + 2))) {
+        close(i, link::whenever, std::string(w) + " time");
+        ++i;
+        continue;
+      }
       link l = link::none;
-      if (is_connective(w, l)) {
+      if (is_connective(w, l) && !r.path_preposition(i)) {
+        // "do not enter X unless you have been to Y": not X until Y.
+        if (w == "unless") {
+          for (std::size_t k = current.first; k < i; ++k) {
+            if (r.negator(k)) l = link::until;
+          }
+        }
         if (w == "but" && r.negator(i)) continue;
         if (w == "next" && r.is(i + 1, "to")) continue;
         if (w == "then" && i > 0 && (detail::is_permission_word(r.word(i - 1)) ||
@@ -295,6 +363,15 @@ labelling role_labeller::label(std::string_view instruction) const {
           close(i, link::then, "");
           continue;
         }
+        // "... the red room always avoid X", "... X never enter Y": an adverb of frequency
+        // and a bare imperative after a mention also start a new command.
+        if ((w == "always" || w == "never") && r.mention(i - 1) >= 0) {
+          const detail::verb_entry v2 = r.verb(i + 1);
+          if (v2.kind != verb_kind::none && detail::base_form(r.word(i + 1)) == r.word(i + 1)) {
+            close(i, link::then, "");
+            continue;
+          }
+        }
         // "if you reached X you may go to Y": the modal clause starts at "you".
         if (w == "you" && detail::is_permission_word(r.word(i + 1)) && r.mention(i - 1) >= 0) {
           close(i, link::then, "");
@@ -332,6 +409,37 @@ labelling role_labeller::label(std::string_view instruction) const {
           !r.is(i - 1, "at")) {
         cl.first_marked = true;
       }
+      // "in that order", "in this order", "in order", "one after the other", "sequentially".
+      if ((w == "order" && (r.is(i - 1, "in") || r.is(i - 2, "in")) && !r.is(i - 1, "any") &&
+           !r.is(i - 1, "no") && !r.is(i - 1, "whatever") && !r.is(i - 1, "random")) ||
+          w == "sequentially" || w == "consecutively" || w == "respectively" ||
+          (w == "after" && (r.is(i - 1, "one") && (r.is(i + 1, "another") ||
+                                                   (r.is(i + 1, "the") && r.is(i + 2, "other")))))) {
+        cl.ordered = true;
+      }
+    }
+  }
+  // "or stay there" / "or stay put" inside a clause also makes it optional, and so does
+  // "or stay at X" when X was named before: staying where one already is.
+  auto named_before = [&](std::size_t at, std::size_t clause_first) {
+    const int k = r.mention(at);
+    if (k < 0) return false;
+    const std::string& prop = mentions[static_cast<std::size_t>(k)].proposition;
+    return std::any_of(mentions.begin(), mentions.end(), [&](const mention& m) {
+      return m.last <= clause_first && m.proposition == prop;
+    });
+  };
+  std::vector<bool> stays_put(out.clauses.size(), false);
+  for (std::size_t c = 0; c < out.clauses.size(); ++c) {
+    clause& cl = out.clauses[c];
+    for (std::size_t i = cl.first; i + 2 < cl.last + 1 && i + 1 < n; ++i) {
+      if (!r.is(i, "or") || r.verb(i + 1).kind != verb_kind::maintain) continue;
+      std::size_t j = i + 2;
+      if (r.is(j, "there") || r.is(j, "put") || r.is(j, "here")) stays_put[c] = true;
+      if (r.is(j, "on") || r.is(j, "at") || r.is(j, "in")) ++j;
+      while (r.is(j, "the") || r.is(j, "a")) ++j;
+      if (named_before(j, cl.first)) stays_put[c] = true;
+      if (stays_put[c]) cl.permission = true;
     }
   }
   // "stay there or continue to X" and "... or stay in X" after a permission: options only.
@@ -345,21 +453,11 @@ labelling role_labeller::label(std::string_view instruction) const {
         prev_stays_put = true;
       }
     }
-    if (prev.permission || prev_stays_put) {
+    if (prev.permission || prev_stays_put || stays_put[c]) {
       prev.permission = true;
       out.clauses[c].permission = true;
     }
   }
-  // "or stay there" / "or stay put" inside a clause also makes it optional.
-  for (clause& cl : out.clauses) {
-    for (std::size_t i = cl.first; i + 2 < cl.last + 1 && i + 1 < n; ++i) {
-      if (r.is(i, "or") && r.verb(i + 1).kind == verb_kind::maintain &&
-          (r.is(i + 2, "there") || r.is(i + 2, "put") || r.is(i + 2, "here"))) {
-        cl.permission = true;
-      }
-    }
-  }
-
   // 2. Predicates.
   for (std::size_t i = 0; i < n; ++i) {
     const detail::verb_entry v = r.verb(i);
@@ -490,8 +588,17 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       if (lab.role == role::avoid) lab.route = q.route || whole.route;
       lab.only = q.only_path;
+      if (lab.role == role::stay) {
+        for (std::size_t i = cl.first; i < m.first; ++i) {
+          const std::string_view w = r.word(i);
+          if (w == "eventually" || w == "ultimately" || w == "finally" ||
+              (w == "end" && r.is(i + 1, "up"))) {
+            lab.eventual = true;
+          }
+        }
+      }
       if (lab.role == role::avoid || lab.role == role::stay) {
-        if (whole.always) lab.scope = scope::always;
+        if (whole.always || (whole.emphatic_always && !lab.route)) lab.scope = scope::always;
         // "do not enter X first", "do not first go through X": only until the goal.
         bool first_word = false, way = false;
         for (std::size_t i = cl.first; i < cl.last; ++i) {
@@ -629,6 +736,7 @@ nlohmann::json labelling::to_json() const {
     if (lab.repeated) o["repeated"] = true;
     if (lab.route) o["route"] = true;
     if (lab.only) o["only"] = true;
+    if (lab.eventual) o["eventual"] = true;
     j["roles"].push_back(std::move(o));
   }
   j["predicates"] = nlohmann::json::array();
@@ -647,6 +755,7 @@ nlohmann::json labelling::to_json() const {
     if (!c.cue.empty()) o["cue"] = c.cue;
     if (c.permission) o["permission"] = true;
     if (c.first_marked) o["first"] = true;
+    if (c.ordered) o["ordered"] = true;
     j["clauses"].push_back(std::move(o));
   }
   j["bracketed"] = bracketed();

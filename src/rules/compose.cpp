@@ -34,6 +34,7 @@ struct goal {
   role kind = role::destination;
   bool repeated = false;
   bool with_previous = false;  ///< visited in any order with the previous goal ("A and B")
+  bool persist = false;        ///< stayed in once reached ("go to A and stay there"): F G a
 };
 
 struct constraint {
@@ -41,6 +42,7 @@ struct constraint {
   std::string text;
   nlp::scope scope = nlp::scope::unmarked;
   bool route = false;
+  bool eventual = false;  ///< a stay that starts once the place is reached
   int target = -1;  ///< for until: the goal index it lasts until
   std::size_t clause = 0;
 };
@@ -85,8 +87,10 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
   // ", travelling through X" after a motion: a waypoint of that motion, so it comes first.
   for (std::size_t c = 1; c < l.clauses.size(); ++c) {
     const nlp::link k = l.clauses[c].link;
+    // "..., but only if it takes you through X": a condition on the route is a waypoint too.
     const bool loose = (k == nlp::link::then && l.clauses[c].cue.empty()) ||
-                       k == nlp::link::while_ || k == nlp::link::conj || k == nlp::link::but;
+                       k == nlp::link::while_ || k == nlp::link::conj || k == nlp::link::but ||
+                       k == nlp::link::condition;
     if (!loose) continue;
     bool only_paths = false, prev_goal = false;
     for (const nlp::role_label& r : l.roles) {
@@ -389,10 +393,10 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     for (const nlp::role_label* r : in_clause) {
       switch (r->role) {
         case role::avoid:
-          avoids.push_back({r->proposition, r->text, r->scope, r->route, -1, ci});
+          avoids.push_back({r->proposition, r->text, r->scope, r->route, false, -1, ci});
           break;
         case role::stay:
-          stays.push_back({r->proposition, r->text, r->scope, false, -1, ci});
+          stays.push_back({r->proposition, r->text, r->scope, false, r->eventual, -1, ci});
           break;
         case role::source:
           if (!c.source_visited || (r->predicate >= 0 &&
@@ -418,7 +422,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
             goals.back().f = formula::disj(goals.back().f, a);
             goals.back().text += " or " + r->text;
           } else if (r->coordinated && goals.size() > first_goal && r->role == role::destination &&
-                     goals.back().kind == role::destination && !c.ordered_and) {
+                     goals.back().kind == role::destination && !c.ordered_and && !cl.ordered) {
             goals.push_back({a, r->text, ci, r->role, r->repeated, true});
           } else {
             goals.push_back({a, r->text, ci, r->role, r->repeated, false});
@@ -451,7 +455,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     const bool avoided = std::any_of(avoids.begin(), avoids.end(),
                                      [&](const constraint& a) { return a.name == x; });
     if (!is_goal && !avoided && !goals.empty()) {
-      avoids.push_back({x, x, nlp::scope::until, false, -1, 0});
+      avoids.push_back({x, x, nlp::scope::until, false, false, -1, 0});
     }
   }
 
@@ -498,6 +502,34 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
                          .formula = spot(globals.back())});
     }
   }
+  // A stay in a place reached before ("go to A and stay there", "never leave it"), or one that
+  // begins at the end ("eventually remain in A"): the last goal is kept for good, F G a.
+  auto position_of = [&order](std::size_t clause) {
+    return std::find(order.begin(), order.end(), clause) - order.begin();
+  };
+  for (auto it = stays.begin(); it != stays.end();) {
+    int reached = -1;
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      if (goals[i].f == formula::ap(it->name) &&
+          position_of(goals[i].clause) < position_of(it->clause)) {
+        reached = static_cast<int>(i);
+      }
+    }
+    const bool last = reached >= 0 && static_cast<std::size_t>(reached) + 1 == goals.size();
+    if (it->scope != nlp::scope::until && (last || it->eventual)) {
+      if (!last) {
+        goals.push_back({formula::ap(it->name), it->text, it->clause, role::destination, false,
+                         false, false});
+      }
+      goals.back().persist = true;
+      p.steps.push_back({.kind = "relation",
+                         .text = "once " + goals.back().text + " is reached, stay there for good",
+                         .formula = spot(formula::eventually(formula::always(goals.back().f)))});
+      it = stays.erase(it);
+    } else {
+      ++it;
+    }
+  }
   for (constraint& s : stays) {
     const int t = goal_in_clause_after(s.clause);
     if (s.scope == nlp::scope::until && t >= 0) {
@@ -535,7 +567,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
   formula rest;
   for (std::size_t k = goals.size(); k-- > 0;) {
     const goal& gl = goals[k];
-    std::vector<formula> body{gl.f};
+    std::vector<formula> body{gl.persist ? formula::always(gl.f) : gl.f};
     if (k + 1 == goals.size()) {
       for (const std::string& n : at_goal) body.push_back(formula::neg(formula::ap(n)));
     }

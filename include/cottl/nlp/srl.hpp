@@ -80,6 +80,8 @@ struct role_label {
   bool repeated = false;    ///< "again and again", "repeatedly", "keep visiting", "patrol"
   bool route = false;       ///< an avoided route: "without going through X", "avoid passing X"
   bool only = false;        ///< "only through X", "only via X"
+  /// A stay that begins once reached: "eventually stay in X", "end up remaining in X".
+  bool eventual = false;
   double score = 1.0;       ///< the grounder's match score
 };
 
@@ -91,6 +93,7 @@ struct clause {
   std::string cue;          ///< the connective words ("and then", "until after")
   bool permission = false;  ///< "you may / can ...", "stay there or continue to ...": no obligation
   bool first_marked = false;  ///< "... first" after the verb: do this clause before the others
+  bool ordered = false;  ///< "A, B and C in that order": coordinated goals are visited in turn
 };
 
 /// The semantic roles of one instruction.
