@@ -224,9 +224,16 @@ void resolve_pronouns(grounding& g) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
-    const detail::verb_kind k = detail::lookup_verb(g.tokens[i - 1]).kind;
-    if (k == detail::verb_kind::maintain) return w == "there" || w == "here" || w == "put";
-    if (k == detail::verb_kind::depart) return w == "it" || w == "there" || w == "here";
+    const detail::verb_entry v = detail::lookup_verb(g.tokens[i - 1]);
+    // ("wait there" is a pause before what comes next, not staying for good.)
+    if (v.kind == detail::verb_kind::maintain && std::string_view(v.lemma) != "wait") {
+      return w == "there" || w == "here" || w == "put";
+    }
+    if (v.kind == detail::verb_kind::depart && (w == "it" || w == "there" || w == "here")) {
+      for (std::size_t k = i - 1; k-- > 0 && k + 4 > i;) {
+        if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t") return true;
+      }
+    }
     return false;
   };
   for (std::size_t i = 1; i < g.tokens.size(); ++i) {
