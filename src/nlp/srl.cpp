@@ -41,6 +41,19 @@ namespace {
 
 using detail::verb_kind;
 
+bool is_stop_word(std::string_view w) {
+  return w == "stop" || w == "stopping" || w == "cease" || w == "ceasing" || w == "quit" ||
+         w == "quitting" || w == "end" || w == "ending" || w == "pause" || w == "pausing";
+}
+
+// Words after a place that say it must not be entered: "X is off limits", "X is closed".
+bool is_forbidding_word(std::string_view w) {
+  return w == "forbidden" || w == "prohibited" || w == "closed" || w == "blocked" ||
+         w == "banned" || w == "dangerous" || w == "hazardous" || w == "unsafe" ||
+         w == "inaccessible" || w == "restricted" || w == "barred" || w == "unavailable" ||
+         w == "flooded" || w == "contaminated";
+}
+
 // Reads one tokenised instruction; all helpers are bounds-checked so that any input is safe.
 class reader {
  public:
@@ -71,6 +84,8 @@ class reader {
   // A negator, including the split contraction "don t" / "isn t".
   [[nodiscard]] bool negator(std::size_t i) const {
     const std::string_view w = word(i);
+    // "never stop visiting X", "without ceasing": the negation cancels the stopping.
+    if (is_stop_word(word(i + 1)) || (w == "t" && is_stop_word(word(i + 1)))) return false;
     if (detail::is_negator(w)) return true;
     if (w == "t" && i > 0) {
       static const std::array<std::string_view, 12> stems = {
@@ -104,6 +119,10 @@ class reader {
 };
 
 bool is_connective(std::string_view w, link& l) {
+  if (w == "whenever" || w == "whensoever") {
+    l = link::whenever;
+    return true;
+  }
   if (w == "then" || w == "next" || w == "afterwards" || w == "afterward" || w == "finally" ||
       w == "later" || w == "subsequently" || w == "thereafter") {
     l = link::then;
@@ -175,6 +194,15 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       c.depart = true;
     }
     if (w == "away" && next == "from") c.avoid = true;
+    // "under no circumstances", "at no point", "at no time": never.
+    if ((w == "circumstances" || w == "circumstance") && i > from && r.is(i - 1, "no")) {
+      c.neg = true;
+      c.always = true;
+    }
+    if (w == "no" && (next == "point" || next == "time") && i > from && r.is(i - 1, "at")) {
+      c.neg = true;
+      c.always = true;
+    }
     // "the opposite of X", "the reverse of X": anything but X.
     if ((w == "opposite" || w == "reverse") && next == "of") c.avoid = true;
     if (detail::is_within_preposition(w)) c.within = true;
@@ -224,6 +252,16 @@ void resolve_pronouns(grounding& g) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
+    // "never go near it", "do not go there": the place just named.
+    if ((w == "it" || w == "there") && (prev == "near" || prev == "into")) return true;
+    // "do not go there", "never go there" (but "to get there", "before you get there" mean
+    // the goal, which need not be the place named last).
+    if (w == "there" && detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion &&
+        i >= 2) {
+      for (std::size_t k = i - 1; k-- > 0 && k + 4 > i;) {
+        if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t") return true;
+      }
+    }
     const detail::verb_entry v = detail::lookup_verb(g.tokens[i - 1]);
     // ("wait there" is a pause before what comes next, not staying for good.)
     if (v.kind == detail::verb_kind::maintain && std::string_view(v.lemma) != "wait") {
@@ -313,6 +351,27 @@ labelling role_labeller::label(std::string_view instruction) const {
         current.first = i + 1;
         continue;
       }
+      // "after every visit to X", "after each X": whenever X.
+      if (w == "after" && (r.is(i + 1, "every") || r.is(i + 1, "each") || r.is(i + 1, "any"))) {
+        close(i, link::whenever, "after " + std::string(r.word(i + 1)));
+        ++i;
+        continue;
+      }
+      // "every visit to X (must be followed by) ...", "each visit to X": whenever X.
+      if ((w == "every" || w == "each" || w == "any") &&
+          (r.is(i + 1, "visit") || r.is(i + 1, "trip") || r.is(i + 1, "stop") ||
+           r.is(i + 1, "pass")) &&
+          (r.is(i + 2, "to") || r.is(i + 2, "at") || r.is(i + 2, "through") ||
+           r.is(i + 2, "by") || r.is(i + 2, "in"))) {
+        close(i, link::whenever, std::string(w) + " " + std::string(r.word(i + 1)));
+        ++i;
+        continue;
+      }
+      // "... must be followed by a visit to Y": then Y.
+      if (w == "followed" && current.link == link::whenever) {
+        close(i, link::then, "followed");
+        continue;
+      }
       // "every time", "each time", "any time": whenever.
       if ((w == "every" || w == "each" || w == "any") && r.is(i + 1, "time") &&
           r.mention(i + 2) < 0 && i + 2 < n && !detail::is_punctuation(r.word(i + 2))) {
@@ -384,6 +443,17 @@ labelling role_labeller::label(std::string_view instruction) const {
           close(i, link::then, "");
           continue;
         }
+        // "whenever you are at X you must (later) go to Y": so does the main clause of a
+        // condition.
+        const bool conditional = current.link == link::whenever ||
+                                 current.link == link::condition || current.link == link::once;
+        if (conditional && w == "you" && r.mention(i - 1) >= 0 &&
+            (r.is(i + 1, "must") || r.is(i + 1, "should") || r.is(i + 1, "need") ||
+             r.is(i + 1, "have") || r.is(i + 1, "will") || r.is(i + 1, "then") ||
+             r.verb(i + 1).kind != verb_kind::none)) {
+          close(i, link::then, "");
+          continue;
+        }
       }
     }
     close(n, link::none, "");
@@ -416,6 +486,17 @@ labelling role_labeller::label(std::string_view instruction) const {
           !r.is(i - 1, "at")) {
         cl.first_marked = true;
       }
+      // "in any order", "whichever order", "the order does not matter", "in no particular
+      // order", "regardless of order", "you can pick the order": no order among the goals.
+      if ((w == "order" || w == "sequence") &&
+          (r.is(i - 1, "any") || r.is(i - 1, "whichever") || r.is(i - 1, "whatever") ||
+           r.is(i - 1, "random") || r.is(i - 2, "no") || r.is(i - 2, "regardless") ||
+           r.is(i - 1, "own") || r.is(i + 1, "does") || r.is(i + 1, "doesnt") ||
+           r.is(i + 1, "doesn") || r.is(i + 1, "is") || r.is(i + 1, "matters") ||
+           r.is(i + 1, "not") || r.is(i - 2, "pick") || r.is(i - 2, "choose"))) {
+        cl.unordered = true;
+      }
+      if (w == "matter" && (r.is(i + 1, "which") || r.is(i + 2, "which"))) cl.unordered = true;
       // "in that order", "in this order", "in order", "one after the other", "sequentially".
       if ((w == "order" && (r.is(i - 1, "in") || r.is(i - 2, "in")) && !r.is(i - 1, "any") &&
            !r.is(i - 1, "no") && !r.is(i - 1, "whatever") && !r.is(i - 1, "random")) ||
@@ -490,8 +571,20 @@ labelling role_labeller::label(std::string_view instruction) const {
     const clause& cl = out.clauses[c];
     for (std::size_t i = cl.first; i < cl.last; ++i) {
       const std::string_view w = r.word(i);
+      const std::string_view nx = r.word(i + 1);
       if (detail::is_repeat_word(w) || (w == "over" && r.is(i + 1, "and")) ||
-          (w == "keep" && r.verb(i + 1).kind != verb_kind::none)) {
+          (w == "keep" && (r.verb(i + 1).kind != verb_kind::none ||
+                           (nx.size() > 4 && nx.ends_with("ing")))) ||
+          (w == "back" && nx == "and" && r.is(i + 2, "forth")) ||
+          // "never stop visiting X", "without stopping", "don't stop going to X"
+          (is_stop_word(w) && i > 0 && detail::is_negator(r.word(i - 1))) ||
+          (is_stop_word(w) && r.is(i - 1, "t")) ||
+          // "cycle / loop / circle / alternate between (or through) X and Y"
+          ((w == "cycle" || w == "cycling" || w == "loop" || w == "looping" ||
+            w == "circle" || w == "circling" || w == "alternate" || w == "alternating" ||
+            w == "shuttle" || w == "shuttling" || w == "rotate" || w == "rotating") &&
+           (nx == "between" || nx == "through" || nx == "among" || nx == "around" ||
+            nx == "from"))) {
         repeat_clause[c] = true;
       }
     }
@@ -510,15 +603,40 @@ labelling role_labeller::label(std::string_view instruction) const {
     }
     // Coordination: only "and", "or", commas, articles between this mention and the previous.
     bool coordinated = prev != nullptr;
-    bool disjoined = false;
+    bool disjoined = false, coordinator = false;
+    std::string_view prep_before_prev;
+    if (prev != nullptr) {
+      std::size_t j = prev->first;
+      while (j > cl.first && (r.is(j - 1, "the") || r.is(j - 1, "a") || r.is(j - 1, "an"))) --j;
+      if (j > cl.first) {
+        const std::string_view pw = r.word(j - 1);
+        if (pw == "to" || pw == "at" || pw == "into" || pw == "in" || pw == "on" ||
+            pw == "onto" || pw == "towards" || pw == "toward" || pw == "by") {
+          prep_before_prev = pw;
+        }
+      }
+    }
     for (std::size_t i = window; i < m.first && coordinated; ++i) {
       const std::string_view w = r.word(i);
       if (w == "or" || w == "/" || w == "nor") {
         disjoined = disjoined || w != "nor";
-      } else if (!(w == "and" || w == "," || w == "&" || w == "the" || w == "a" || w == "an" ||
-                   w == "either" || w == "both" || w == "then" || w == "also" || w == "as" ||
-                   w == "well")) {
+        coordinator = true;
+      } else if (w == "and" || w == "&") {
+        coordinator = true;
+      } else if (coordinator && !prep_before_prev.empty() && w == prep_before_prev) {
+        // "get to A or to B", "end up at A or at B": the preposition is repeated.
+      } else if (!(w == "," || w == "the" || w == "a" || w == "an" || w == "either" ||
+                   w == "both" || w == "then" || w == "also" || w == "as" || w == "well")) {
         coordinated = false;
+      }
+    }
+    // "at least one of A and B", "either of A and B", "any one of A, B and C": a choice.
+    if (coordinated && !disjoined) {
+      for (std::size_t i = cl.first; i + 1 < prev->first + 1 && i < n; ++i) {
+        if (r.is(i, "one") && r.is(i + 1, "of") && !r.is(i - 1, "each") && !r.is(i - 1, "every")) {
+          disjoined = true;
+        }
+        if ((r.is(i, "either") || r.is(i, "any")) && r.is(i + 1, "of")) disjoined = true;
       }
     }
     if (coordinated && r.is(window, "then")) coordinated = false;
@@ -560,6 +678,18 @@ labelling role_labeller::label(std::string_view instruction) const {
         if (j >= cl.first + 2 && r.is(j - 1, "but") &&
             (r.is(j - 2, "all") || r.is(j - 2, "anything") || r.is(j - 2, "everything"))) {
           inner_neg = true;
+        }
+      }
+      // "X is off limits", "X is closed today", "X are forbidden": X is avoided.
+      if (r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "will")) {
+        for (std::size_t i = m.last + 1; i < m.last + 5 && i < cl.last; ++i) {
+          const std::string_view a = r.word(i);
+          if (is_forbidding_word(a) || (a == "off" && r.is(i + 1, "limits")) ||
+              (a == "out" && r.is(i + 1, "of") && r.is(i + 2, "bounds")) ||
+              (a == "not" && (r.is(i + 1, "allowed") || r.is(i + 1, "permitted") ||
+                              r.is(i + 1, "accessible") || r.is(i + 1, "safe")))) {
+            inner_neg = true;
+          }
         }
       }
       // "exit into X", "leave the hall to X": a preposition of destination after the verb of
@@ -614,6 +744,15 @@ labelling role_labeller::label(std::string_view instruction) const {
               (r.is(i, "en") && r.is(i + 1, "route"))) {
             way = true;
           }
+        }
+        // "... at any point", "... at any time", "... ever", "... at all times" after it.
+        for (std::size_t i = m.last; i < cl.last; ++i) {
+          if ((r.is(i, "any") || r.is(i, "all") || r.is(i, "no")) &&
+              (r.is(i + 1, "point") || r.is(i + 1, "time") || r.is(i + 1, "times") ||
+               r.is(i + 1, "cost"))) {
+            lab.scope = scope::always;
+          }
+          if (r.is(i, "ever") || r.is(i, "never")) lab.scope = scope::always;
         }
         if (first_word) lab.scope = scope::until;
         if (way && lab.role == role::avoid) lab.route = true;
@@ -763,6 +902,7 @@ nlohmann::json labelling::to_json() const {
     if (c.permission) o["permission"] = true;
     if (c.first_marked) o["first"] = true;
     if (c.ordered) o["ordered"] = true;
+    if (c.unordered) o["unordered"] = true;
     j["clauses"].push_back(std::move(o));
   }
   j["bracketed"] = bracketed();

@@ -123,7 +123,9 @@ bool is_always_adverb(std::string_view w) {
 
 bool is_repeat_word(std::string_view w) {
   static const set s = {"repeatedly", "forever", "continually", "infinitely", "indefinitely",
-                        "periodically", "regularly", "patrol", "patrolling", "again"};
+                        "periodically", "regularly", "patrol", "patrolling", "again",
+                        "endlessly", "perpetually", "ceaselessly", "nonstop", "cyclically",
+                        "incessantly", "eternally"};
   return in(s, w);
 }
 

@@ -123,14 +123,116 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
 // ("if you reached the yellow room, you may ...").
 bool restates_condition(const nlp::labelling& l, std::size_t c) {
   const nlp::link k = l.clauses[c].link;
-  return (k == nlp::link::condition || k == nlp::link::once) && c + 1 < l.clauses.size() &&
-         l.clauses[c + 1].permission;
+  if (!((k == nlp::link::condition || k == nlp::link::once) && c + 1 < l.clauses.size() &&
+        l.clauses[c + 1].permission)) {
+    return false;
+  }
+  // "only once you have been to X are you allowed into Y" with no other goal: the condition
+  // is the goal.
+  return std::any_of(l.roles.begin(), l.roles.end(), [&](const nlp::role_label& o) {
+    return o.clause != c && !l.clauses[o.clause].permission &&
+           (o.role == role::destination || o.role == role::path);
+  });
+}
+
+// The first clause that states a response condition ("whenever X", "every time X", "after
+// each X") and names something, or npos.
+std::size_t response_clause(const nlp::labelling& l) {
+  for (std::size_t c = 0; c < l.clauses.size(); ++c) {
+    if (l.clauses[c].link != nlp::link::whenever) continue;
+    const bool names = std::any_of(l.roles.begin(), l.roles.end(),
+                                   [c](const nlp::role_label& r) { return r.clause == c; });
+    if (names) return c;
+  }
+  return std::string::npos;
+}
+
+// The clauses a response condition governs: the ones that follow it up to the next "and" /
+// "but" (a separate command), or, when it comes last, the clause before it.
+std::vector<bool> response_scope(const nlp::labelling& l, std::size_t w) {
+  std::vector<bool> in(l.clauses.size(), false);
+  if (w + 1 < l.clauses.size()) {
+    for (std::size_t c = w + 1; c < l.clauses.size(); ++c) {
+      const nlp::link k = l.clauses[c].link;
+      if (c > w + 1 && (k == nlp::link::conj || k == nlp::link::but || k == nlp::link::whenever)) {
+        break;
+      }
+      in[c] = true;
+    }
+  } else if (w > 0) {
+    in[w - 1] = true;
+  }
+  return in;
 }
 
 }  // namespace
 
+namespace {
+plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
+                                const conventions& c, const nlp::grounder& g);
+}  // namespace
+
+// A response ("whenever X, go to Y"): G ( X -> what the governed clauses ask ), next to what
+// the other clauses ask.
 plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions& c,
                const nlp::grounder& g) {
+  const std::size_t w = response_clause(l);
+  if (w == std::string::npos || c.task_template.valid()) {
+    return make_plan_without_response(l, d, c, g);
+  }
+  const std::vector<bool> governed = response_scope(l, w);
+  formula condition;
+  std::string condition_text;
+  for (const nlp::role_label& r : l.roles) {
+    if (r.clause != w) continue;
+    const formula lit = r.role == role::avoid ? formula::neg(formula::ap(r.proposition))
+                                              : formula::ap(r.proposition);
+    condition = !condition.valid() ? lit
+                : r.disjoined      ? formula::disj(condition, lit)
+                                   : formula::conj(condition, lit);
+    condition_text += (condition_text.empty() ? "" : r.disjoined ? " or " : " and ") + r.text;
+  }
+  auto part = [&l](auto keep) {
+    nlp::labelling sub = l;
+    sub.roles.clear();
+    for (const nlp::role_label& r : l.roles) {
+      if (keep(r.clause)) sub.roles.push_back(r);
+    }
+    for (nlp::clause& cl : sub.clauses) {
+      if (cl.link == nlp::link::whenever) cl.link = nlp::link::none;
+    }
+    return sub;
+  };
+  const nlp::labelling then_part = part([&](std::size_t k) { return governed[k]; });
+  const nlp::labelling rest_part =
+      part([&](std::size_t k) { return k != w && !governed[k]; });
+  plan p;
+  p.confidence = 0.9;
+  plan response = make_plan(then_part, d, c, g);
+  if (response.failure) return response;
+  p.steps = response.steps;
+  p.confidence = std::min(p.confidence, response.confidence);
+  const formula f = formula::always(formula::implies(condition, response.value));
+  p.steps.push_back({.kind = "relation",
+                     .text = "whenever " + condition_text + " holds, that is asked again",
+                     .formula = spot(f)});
+  std::vector<formula> parts{f};
+  if (!rest_part.roles.empty()) {
+    plan rest = make_plan(rest_part, d, c, g);
+    if (rest.failure) return rest;
+    p.steps.insert(p.steps.end(), rest.steps.begin(), rest.steps.end());
+    p.confidence = std::min(p.confidence, rest.confidence);
+    parts.push_back(rest.value);
+  }
+  p.value = formula::conj(parts);
+  p.steps.push_back({.kind = "compose", .text = "the whole task", .formula = spot(p.value)});
+  return p;
+}
+
+namespace {
+
+plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
+                                const conventions& c, const nlp::grounder& g) {
   plan p;
   p.confidence = 0.95;
   std::vector<nlp::role_label> roles = l.roles;
@@ -355,6 +457,9 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
   std::vector<constraint> avoids, stays;
   std::vector<std::string> permitted;
   const std::vector<std::size_t> order = clause_order(l);
+  // "in any order", "the order does not matter": every goal is visited in some order.
+  const bool unordered = std::any_of(l.clauses.begin(), l.clauses.end(),
+                                     [](const nlp::clause& k) { return k.unordered; });
   for (std::size_t ci : order) {
     const nlp::clause& cl = l.clauses[ci];
     std::vector<const nlp::role_label*> in_clause;
@@ -421,8 +526,9 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
           if (alternative && goals.size() > first_goal) {
             goals.back().f = formula::disj(goals.back().f, a);
             goals.back().text += " or " + r->text;
-          } else if (r->coordinated && goals.size() > first_goal && r->role == role::destination &&
-                     goals.back().kind == role::destination && !c.ordered_and && !cl.ordered) {
+          } else if ((r->coordinated && goals.size() > first_goal && r->role == role::destination &&
+                      goals.back().kind == role::destination && !c.ordered_and && !cl.ordered) ||
+                     (unordered && !goals.empty() && r->role == role::destination)) {
             goals.push_back({a, r->text, ci, r->role, r->repeated, true});
           } else {
             goals.push_back({a, r->text, ci, r->role, r->repeated, false});
@@ -598,5 +704,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
   p.steps.push_back({.kind = "compose", .text = "the whole task", .formula = spot(p.value)});
   return p;
 }
+
+}  // namespace
 
 }  // namespace cottl::rules::detail

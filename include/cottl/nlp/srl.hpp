@@ -94,6 +94,7 @@ struct clause {
   bool permission = false;  ///< "you may / can ...", "stay there or continue to ...": no obligation
   bool first_marked = false;  ///< "... first" after the verb: do this clause before the others
   bool ordered = false;  ///< "A, B and C in that order": coordinated goals are visited in turn
+  bool unordered = false;  ///< "in any order", "the order does not matter": no order at all
 };
 
 /// The semantic roles of one instruction.
