@@ -68,6 +68,20 @@ candidates token_candidates(const lexicon& lex, const token& t, std::string& key
     }
   }
   const std::string& w = key_out;
+  // A doubled letter written once in a short word ("spil" for "spill", "wel" for "well"):
+  // the one slip that words under five letters are allowed.
+  if (w.size() >= 3 && w.size() < 5 && !detail::function_word(w) &&
+      !protected_words().contains(w)) {
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (w[k] < 'a' || w[k] > 'z') break;
+      std::string doubled = w;
+      doubled.insert(k, 1, w[k]);
+      if (const auto* id = lex.find(doubled); id != nullptr && !detail::function_word(doubled)) {
+        c.near.emplace_back(*id, 0.85);
+        return c;
+      }
+    }
+  }
   const bool alpha = w.size() >= 5 && std::all_of(w.begin(), w.end(), [](char ch) {
                        return ch >= 'a' && ch <= 'z';
                      });
@@ -287,6 +301,7 @@ grounding grounder::ground(std::string_view instruction) const {
       ++i;
       continue;
     }
+    auto best_at = [&](const std::size_t i) {
     match m;
     auto consider = [&](std::uint32_t key) {
       for (const std::uint32_t ei : lex.by_first[key]) {
@@ -314,6 +329,19 @@ grounding grounder::ground(std::string_view instruction) const {
     };
     if (cand[i].exact != UINT32_MAX) consider(cand[i].exact);
     for (const auto& [k, s] : cand[i].near) consider(k);
+    return m;
+    };
+    match m = best_at(i);
+    // "the spill area" with phrases "the spill" and "spill area": a phrase that starts at the
+    // article and ends sooner gives way to the one after it that covers more.
+    if (m.best != nullptr && i + 1 < n &&
+        (tokens[i].norm == "the" || tokens[i].norm == "a" || tokens[i].norm == "an")) {
+      const match after = best_at(i + 1);
+      if (after.best != nullptr && i + 1 + after.length > i + m.length) {
+        ++i;
+        continue;
+      }
+    }
     if (m.best == nullptr) {
       ++i;
       continue;

@@ -159,7 +159,7 @@ bool is_clause_prefix(std::string_view w) {
 struct cues {
   bool neg = false, avoid = false, maintain = false, depart = false, within = false;
   bool path = false, source = false, only_path = false, always = false, destination_prep = false;
-  bool only = false, route = false, away = false, emphatic_always = false;
+  bool only = false, route = false, away = false, emphatic_always = false, sometime = false;
   /// "from <words> to X": the source phrase ended before X, which the "to" introduces.
   bool source_closed = false;
   verb_kind last_verb = verb_kind::none;
@@ -171,6 +171,10 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
   for (std::size_t i = from; i < to; ++i) {
     const std::string_view w = r.word(i);
     if (r.negator(i)) c.neg = true;
+    if (w == "eventually" || w == "sometime" || w == "someday" ||
+        ((w == "some" || w == "one") && (r.word(i + 1) == "point" || r.word(i + 1) == "stage" || r.word(i + 1) == "time"))) {
+      c.sometime = true;
+    }
     if (detail::is_always_adverb(w)) {
       // "always avoid going through X": the "always" of a plain imperative is emphasis; for an
       // avoided route it does not widen the route to the whole run.
@@ -180,15 +184,25 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
         c.always = true;
       }
     }
-    if (w == "never") c.neg = true;
+    if (w == "never" && !is_stop_word(r.word(i + 1))) c.neg = true;
     const detail::verb_entry v = r.verb(i);
     const std::string_view next = r.word(i + 1);
     const bool away = next == "away" || next == "clear" || next == "out" || next == "off";
     if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
       c.avoid = true;
     } else if (v.kind == verb_kind::maintain &&
-               !(std::string_view(v.lemma) == "keep" && r.verb(i + 1).kind != verb_kind::none)) {
-      c.maintain = true;  // ("keep visiting X" is a repetition, not a place to stay)
+               !(std::string_view(v.lemma) == "keep" &&
+                 (r.verb(i + 1).kind != verb_kind::none ||
+                  (next.size() > 4 && next.ends_with("ing")))) &&
+               !(i > 0 && (r.is(i - 1, "is") || r.is(i - 1, "are") || r.is(i - 1, "was")))) {
+      // ("keep visiting X" is a repetition, not a place to stay; "the professor is waiting
+      // at X" describes someone else)
+      c.maintain = true;
+    } else if (w == "be" && c.always) {
+      c.maintain = true;  // "always be in X"
+    } else if ((w == "hover" || w == "park" || w == "settle" || w == "sit" || w == "rest") &&
+               (next == "there" || next == "here")) {
+      c.maintain = true;  // "hover there", "park here"
     } else if (v.kind == verb_kind::depart || w == "outside" || w == "off" ||
                (w == "out" && next == "of" && !c.avoid)) {
       c.depart = true;
@@ -266,6 +280,10 @@ void resolve_pronouns(grounding& g) {
     // ("wait there" is a pause before what comes next, not staying for good.)
     if (v.kind == detail::verb_kind::maintain && std::string_view(v.lemma) != "wait") {
       return w == "there" || w == "here" || w == "put";
+    }
+    if ((prev == "hover" || prev == "park" || prev == "settle" || prev == "sit" ||
+         prev == "rest") && (w == "there" || w == "here")) {
+      return true;
     }
     if (v.kind == detail::verb_kind::depart && (w == "it" || w == "there" || w == "here")) {
       for (std::size_t k = i - 1; k-- > 0 && k + 4 > i;) {
@@ -351,6 +369,48 @@ labelling role_labeller::label(std::string_view instruction) const {
         current.first = i + 1;
         continue;
       }
+      // "after that", "after this", "after which", "after doing so": then.
+      if (w == "after" && (r.is(i + 1, "that") || r.is(i + 1, "this") || r.is(i + 1, "which") ||
+                           r.is(i + 1, "it") || (r.is(i + 1, "doing") && r.is(i + 2, "so")))) {
+        close(i, link::then, "after " + std::string(r.word(i + 1)));
+        ++i;
+        continue;
+      }
+      // "through A and then B to C": the list of waypoints goes on.
+      if (w == "then" && i > current.first) {
+        std::size_t j = i + 1;
+        while (r.is(j, "the") || r.is(j, "a")) ++j;
+        bool in_path = false;
+        for (std::size_t k = i; k-- > current.first;) {
+          if (r.verb(k).kind != verb_kind::none && !r.path_preposition(k)) break;
+          if (r.path_preposition(k)) {
+            in_path = true;
+            break;
+          }
+        }
+        if (in_path && r.mention(j) >= 0 && r.mention(i - 1) < 0 &&
+            (r.is(i - 1, "and") || r.is(i - 1, ","))) {
+          continue;
+        }
+      }
+      // "A, or if you prefer, B", "A, or if it is easier, B": a choice, not a condition.
+      if (w == "if" && (r.is(i - 1, "or") || (r.is(i - 1, ",") && r.is(i - 2, "or")))) {
+        std::size_t j = i + 1;
+        bool aside = false;
+        for (; j < n && j < i + 7 && r.mention(j) < 0; ++j) {
+          const std::string_view a = r.word(j);
+          if (a == "prefer" || a == "rather" || a == "easier" || a == "like" || a == "want" ||
+              a == "wish" || a == "faster" || a == "closer" || a == "quicker" || a == "possible" ||
+              a == "necessary" || a == "needed") {
+            aside = true;
+          }
+          if (a == ",") break;
+        }
+        if (aside && r.is(j, ",")) {
+          i = j;  // the aside is skipped; the "or" goes on
+          continue;
+        }
+      }
       // "after every visit to X", "after each X": whenever X.
       if (w == "after" && (r.is(i + 1, "every") || r.is(i + 1, "each") || r.is(i + 1, "any"))) {
         close(i, link::whenever, "after " + std::string(r.word(i + 1)));
@@ -424,7 +484,14 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (i > current.first) {
         const detail::verb_entry v = r.verb(i);
         const bool base = v.kind != verb_kind::none && detail::base_form(w) == w;
-        const bool after_np = r.mention(i - 1) >= 0 || detail::is_object_noun(r.word(i - 1));
+        const bool conditional_clause = current.link == link::whenever ||
+                                        current.link == link::condition ||
+                                        current.link == link::once;
+        // "once you are there head to Y", "when that is done go to Y"
+        const bool after_np =
+            r.mention(i - 1) >= 0 || detail::is_object_noun(r.word(i - 1)) ||
+            (conditional_clause && (r.is(i - 1, "there") || r.is(i - 1, "done") ||
+                                    r.is(i - 1, "finished") || r.is(i - 1, "complete")));
         if (base && after_np && v.kind != verb_kind::traverse) {
           close(i, link::then, "");
           continue;
@@ -445,9 +512,7 @@ labelling role_labeller::label(std::string_view instruction) const {
         }
         // "whenever you are at X you must (later) go to Y": so does the main clause of a
         // condition.
-        const bool conditional = current.link == link::whenever ||
-                                 current.link == link::condition || current.link == link::once;
-        if (conditional && w == "you" && r.mention(i - 1) >= 0 &&
+        if (conditional_clause && w == "you" && r.mention(i - 1) >= 0 &&
             (r.is(i + 1, "must") || r.is(i + 1, "should") || r.is(i + 1, "need") ||
              r.is(i + 1, "have") || r.is(i + 1, "will") || r.is(i + 1, "then") ||
              r.verb(i + 1).kind != verb_kind::none)) {
@@ -498,7 +563,8 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       if (w == "matter" && (r.is(i + 1, "which") || r.is(i + 2, "which"))) cl.unordered = true;
       // "in that order", "in this order", "in order", "one after the other", "sequentially".
-      if ((w == "order" && (r.is(i - 1, "in") || r.is(i - 2, "in")) && !r.is(i - 1, "any") &&
+      if ((w == "order" && (r.is(i - 1, "in") || r.is(i - 2, "in") || r.is(i - 3, "in")) &&
+           !r.is(i - 1, "any") &&
            !r.is(i - 1, "no") && !r.is(i - 1, "whatever") && !r.is(i - 1, "random")) ||
           w == "sequentially" || w == "consecutively" || w == "respectively" ||
           (w == "after" && (r.is(i - 1, "one") && (r.is(i + 1, "another") ||
@@ -725,6 +791,7 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       if (lab.role == role::avoid) lab.route = q.route || whole.route;
       lab.only = q.only_path;
+      lab.sometime = q.sometime;
       if (lab.role == role::stay) {
         for (std::size_t i = cl.first; i < m.first; ++i) {
           const std::string_view w = r.word(i);
@@ -785,6 +852,53 @@ labelling role_labeller::label(std::string_view instruction) const {
         a.scope = scope::unmarked;
       }
     }
+  }
+
+  // "until you have visited Y, do not enter X": an opening "until" bounds the clause after it.
+  if (out.clauses.size() >= 2 && out.clauses[0].link == link::until) {
+    for (role_label& lab : out.roles) {
+      if (lab.clause == 1 && (lab.role == role::avoid || lab.role == role::stay)) {
+        lab.scope = scope::until;
+      }
+    }
+  }
+  // A bare "never leave", "don't ever come out", "and stay for good" keeps one in the place
+  // named last.
+  for (std::size_t i = 1; i < n; ++i) {
+    const detail::verb_entry v = r.verb(i);
+    const std::string_view w = r.word(i);
+    const bool come_out = (w == "come" || w == "get" || w == "go") && r.is(i + 1, "out");
+    bool negated = false;
+    for (std::size_t k = i; k-- > 0 && k + 4 > i;) negated = negated || r.negator(k);
+    const bool leaving = (v.kind == verb_kind::depart || come_out) && negated;
+    const bool staying = v.kind == verb_kind::maintain && std::string_view(v.lemma) != "wait" &&
+                         std::string_view(v.lemma) != "keep" && !negated;
+    if (!leaving && !staying) continue;
+    std::size_t j = i + 1 + (come_out ? 1 : 0);
+    // nothing named after it in the clause: "never leave", "stay for good", "remain forever"
+    const std::size_t c = clause_of(i);
+    bool object = false;
+    for (std::size_t k = j; k < out.clauses[c].last; ++k) object = object || r.mention(k) >= 0;
+    const bool ends = j >= out.clauses[c].last || detail::is_punctuation(r.word(j)) ||
+                      r.is(j, "for") || r.is(j, "forever") || r.is(j, "permanently") ||
+                      r.is(j, "again") || r.is(j, "ever") || r.is(j, "and");
+    if (object || !ends) continue;
+    const role_label* last = nullptr;
+    for (const role_label& lab : out.roles) {
+      if (lab.last <= i && lab.role != role::avoid) last = &lab;
+    }
+    if (last == nullptr || last->clause == c) continue;
+    role_label stay = *last;
+    stay.role = role::stay;
+    stay.clause = c;
+    stay.first = i;
+    stay.last = i;
+    stay.text = last->text;
+    stay.coordinated = stay.disjoined = false;
+    stay.scope = scope::unmarked;
+    const auto at = std::find_if(out.roles.begin(), out.roles.end(),
+                                 [i](const role_label& lab) { return lab.first > i; });
+    out.roles.insert(at, std::move(stay));
   }
 
   // Scope from the clauses that follow: "avoid X until Y", "avoid X before reaching Y", and a
@@ -883,6 +997,7 @@ nlohmann::json labelling::to_json() const {
     if (lab.route) o["route"] = true;
     if (lab.only) o["only"] = true;
     if (lab.eventual) o["eventual"] = true;
+    if (lab.sometime) o["sometime"] = true;
     j["roles"].push_back(std::move(o));
   }
   j["predicates"] = nlohmann::json::array();

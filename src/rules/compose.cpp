@@ -35,6 +35,7 @@ struct goal {
   bool repeated = false;
   bool with_previous = false;  ///< visited in any order with the previous goal ("A and B")
   bool persist = false;        ///< stayed in once reached ("go to A and stay there"): F G a
+  bool sometime = false;       ///< "eventually", "at some point": in no order with another such
 };
 
 struct constraint {
@@ -460,6 +461,7 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
   // "in any order", "the order does not matter": every goal is visited in some order.
   const bool unordered = std::any_of(l.clauses.begin(), l.clauses.end(),
                                      [](const nlp::clause& k) { return k.unordered; });
+  std::map<std::size_t, int> restated;  // an "until" clause -> the goal it names again
   for (std::size_t ci : order) {
     const nlp::clause& cl = l.clauses[ci];
     std::vector<const nlp::role_label*> in_clause;
@@ -495,6 +497,20 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     }
     std::string subgoal_text;
     const std::size_t first_goal = goals.size();
+    // "..., and do not enter X until you have reached A" where A is already a goal: the
+    // "until" names that goal again, it adds none.
+    if (cl.link == nlp::link::until && !in_clause.empty() &&
+        std::all_of(in_clause.begin(), in_clause.end(), [&](const nlp::role_label* r) {
+          return (r->role == role::destination || r->role == role::path) &&
+                 std::any_of(goals.begin(), goals.end(), [&](const goal& gl) {
+                   return gl.f == formula::ap(r->proposition);
+                 });
+        })) {
+      for (std::size_t gi = 0; gi < goals.size(); ++gi) {
+        if (goals[gi].f == formula::ap(in_clause.front()->proposition)) restated[ci] = static_cast<int>(gi);
+      }
+      continue;
+    }
     for (const nlp::role_label* r : in_clause) {
       switch (r->role) {
         case role::avoid:
@@ -528,10 +544,16 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
             goals.back().text += " or " + r->text;
           } else if ((r->coordinated && goals.size() > first_goal && r->role == role::destination &&
                       goals.back().kind == role::destination && !c.ordered_and && !cl.ordered) ||
-                     (unordered && !goals.empty() && r->role == role::destination)) {
+                     (unordered && !goals.empty() && r->role != role::source) ||
+                     (r->sometime && !goals.empty() && goals.back().sometime &&
+                      (goals.back().clause == ci || cl.link == nlp::link::conj ||
+                       (cl.link == nlp::link::then && cl.cue.empty())))) {
+            // ("eventually be at A and eventually be at B": two goals, each in its own time)
             goals.push_back({a, r->text, ci, r->role, r->repeated, true});
+            goals.back().sometime = r->sometime;
           } else {
             goals.push_back({a, r->text, ci, r->role, r->repeated, false});
+            goals.back().sometime = r->sometime;
           }
           break;
         }
@@ -568,8 +590,15 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
   // Step 3: relations. Until-targets: the goal of the "until" clause that follows, else the
   // last goal.
   auto goal_in_clause_after = [&](std::size_t c0) -> int {
+    if (auto it = restated.find(c0 + 1); it != restated.end()) return it->second;
     for (std::size_t i = 0; i < goals.size(); ++i) {
       if (goals[i].clause == c0 + 1) return static_cast<int>(i);
+    }
+    // "until you have visited A, do not enter X": the "until" clause comes first.
+    if (c0 == 1 && l.clauses[0].link == nlp::link::until) {
+      for (std::size_t i = 0; i < goals.size(); ++i) {
+        if (goals[i].clause == 0) return static_cast<int>(i);
+      }
     }
     return -1;
   };

@@ -82,6 +82,8 @@ struct role_label {
   bool only = false;        ///< "only through X", "only via X"
   /// A stay that begins once reached: "eventually stay in X", "end up remaining in X".
   bool eventual = false;
+  /// "eventually X", "at some point X": a goal of its own, in no order with another such goal.
+  bool sometime = false;
   double score = 1.0;       ///< the grounder's match score
 };
 
