@@ -150,9 +150,10 @@ bool is_connective(std::string_view w, link& l) {
 
 // Words skipped when looking for the verb that starts a coordinated clause ("and always avoid").
 bool is_clause_prefix(std::string_view w) {
-  static const std::array<std::string_view, 22> words = {
+  static const std::array<std::string_view, 23> words = {
       "always", "never", "then", "also", "do", "not", "don", "t", "please", "first", "finally",
-      "you", "must", "should", "will", "can", "may", "could", "now", "just", "next", "still"};
+      "you", "must", "should", "will", "can", "may", "could", "now", "just", "next", "still",
+      "ever"};
   return std::find(words.begin(), words.end(), w) != words.end();
 }
 
@@ -327,10 +328,45 @@ labelling role_labeller::label(std::string_view instruction) const {
   const std::size_t n = r.size();
   const auto& mentions = out.ground.mentions;
 
+  // 0. Asides: "A, or if you prefer, B", "A or, if it is easier, B": a choice, not a condition.
+  std::vector<bool> aside(n, false);
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!r.is(i, "if") || !(r.is(i - 1, "or") || (r.is(i - 1, ",") && i >= 2 && r.is(i - 2, "or")))) {
+      continue;
+    }
+    bool preference = false;
+    std::size_t j = i + 1;
+    for (; j < n && j < i + 7 && r.mention(j) < 0 && !r.is(j, ","); ++j) {
+      const std::string_view a = r.word(j);
+      if (a == "prefer" || a == "rather" || a == "easier" || a == "like" || a == "want" ||
+          a == "wish" || a == "faster" || a == "closer" || a == "quicker" || a == "shorter" ||
+          a == "possible" || a == "necessary" || a == "needed" || a == "convenient") {
+        preference = true;
+      }
+    }
+    if (preference && r.is(j, ",")) {
+      for (std::size_t k = i; k <= j; ++k) aside[k] = true;
+    }
+  }
+
   // 1. Clauses: sentence punctuation, connectives, "and"/"or" before a verb, and a bare verb
   // right after a mention ("go to the red room go into the blue room").
   {
     clause current{.first = 0, .last = 0, .link = link::none, .cue = {}};
+    // "through A and then B to C": after a list of waypoints, "then" goes on with the list.
+    auto continues_path_list = [&](std::size_t i) {
+      if (i <= current.first + 1) return false;
+      std::size_t j = i + 1;
+      while (r.is(j, "the") || r.is(j, "a")) ++j;
+      if (r.mention(j) < 0 || r.mention(i - 2) < 0 || !(r.is(i - 1, "and") || r.is(i - 1, ","))) {
+        return false;
+      }
+      for (std::size_t k = i; k-- > current.first;) {
+        if (r.path_preposition(k)) return true;
+        if (r.verb(k).kind != verb_kind::none || r.is(k, "to") || r.is(k, "into")) return false;
+      }
+      return false;
+    };
     auto close = [&](std::size_t at, link next_link, std::string cue) {
       current.last = at;
       bool has_content = false;
@@ -352,7 +388,7 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
     };
     for (std::size_t i = 0; i < n; ++i) {
-      if (r.mention(i) >= 0) continue;
+      if (r.mention(i) >= 0 || aside[i]) continue;
       const std::string_view w = r.word(i);
       if (w == "." || w == ";" || w == "!" || w == "?") {
         close(i, link::then, "");
@@ -362,7 +398,7 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (w == ",") {
         // A list comma ("X, Y and Z") keeps the clause.
         if (r.mention(i + 1) >= 0 || ((r.is(i + 1, "and") || r.is(i + 1, "or")) &&
-                                      r.mention(i + 2) >= 0)) {
+                                      (r.mention(i + 2) >= 0 || aside[std::min(i + 2, n - 1)]))) {
           continue;
         }
         close(i, link::then, "");
@@ -376,41 +412,7 @@ labelling role_labeller::label(std::string_view instruction) const {
         ++i;
         continue;
       }
-      // "through A and then B to C": the list of waypoints goes on.
-      if (w == "then" && i > current.first) {
-        std::size_t j = i + 1;
-        while (r.is(j, "the") || r.is(j, "a")) ++j;
-        bool in_path = false;
-        for (std::size_t k = i; k-- > current.first;) {
-          if (r.verb(k).kind != verb_kind::none && !r.path_preposition(k)) break;
-          if (r.path_preposition(k)) {
-            in_path = true;
-            break;
-          }
-        }
-        if (in_path && r.mention(j) >= 0 && r.mention(i - 1) < 0 &&
-            (r.is(i - 1, "and") || r.is(i - 1, ","))) {
-          continue;
-        }
-      }
-      // "A, or if you prefer, B", "A, or if it is easier, B": a choice, not a condition.
-      if (w == "if" && (r.is(i - 1, "or") || (r.is(i - 1, ",") && r.is(i - 2, "or")))) {
-        std::size_t j = i + 1;
-        bool aside = false;
-        for (; j < n && j < i + 7 && r.mention(j) < 0; ++j) {
-          const std::string_view a = r.word(j);
-          if (a == "prefer" || a == "rather" || a == "easier" || a == "like" || a == "want" ||
-              a == "wish" || a == "faster" || a == "closer" || a == "quicker" || a == "possible" ||
-              a == "necessary" || a == "needed") {
-            aside = true;
-          }
-          if (a == ",") break;
-        }
-        if (aside && r.is(j, ",")) {
-          i = j;  // the aside is skipped; the "or" goes on
-          continue;
-        }
-      }
+      if (w == "then" && continues_path_list(i)) continue;
       // "after every visit to X", "after each X": whenever X.
       if (w == "after" && (r.is(i + 1, "every") || r.is(i + 1, "each") || r.is(i + 1, "any"))) {
         close(i, link::whenever, "after " + std::string(r.word(i + 1)));
@@ -469,6 +471,10 @@ labelling role_labeller::label(std::string_view instruction) const {
         while (j < n && is_clause_prefix(r.word(j)) && r.mention(j) < 0) ++j;
         const bool then_follows = r.is(i + 1, "then");
         const verb_kind vk = r.verb(j).kind;
+        if (then_follows && continues_path_list(i + 1)) {
+          ++i;
+          continue;
+        }
         if (then_follows) {
           close(i, link::then, std::string(w) + " then");
           ++i;
@@ -512,6 +518,12 @@ labelling role_labeller::label(std::string_view instruction) const {
         }
         // "whenever you are at X you must (later) go to Y": so does the main clause of a
         // condition.
+        // "only once you have been to X are you allowed into Y": an inverted main clause.
+        if (conditional_clause && r.mention(i - 1) >= 0 && r.is(i + 1, "you") &&
+            (w == "are" || w == "can" || w == "may" || w == "will" || w == "do" || w == "should")) {
+          close(i, link::then, "");
+          continue;
+        }
         if (conditional_clause && w == "you" && r.mention(i - 1) >= 0 &&
             (r.is(i + 1, "must") || r.is(i + 1, "should") || r.is(i + 1, "need") ||
              r.is(i + 1, "have") || r.is(i + 1, "will") || r.is(i + 1, "then") ||
@@ -555,6 +567,7 @@ labelling role_labeller::label(std::string_view instruction) const {
       // order", "regardless of order", "you can pick the order": no order among the goals.
       if ((w == "order" || w == "sequence") &&
           (r.is(i - 1, "any") || r.is(i - 1, "whichever") || r.is(i - 1, "whatever") ||
+           r.is(i - 1, "either") ||
            r.is(i - 1, "random") || r.is(i - 2, "no") || r.is(i - 2, "regardless") ||
            r.is(i - 1, "own") || r.is(i + 1, "does") || r.is(i + 1, "doesnt") ||
            r.is(i + 1, "doesn") || r.is(i + 1, "is") || r.is(i + 1, "matters") ||
@@ -563,9 +576,11 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       if (w == "matter" && (r.is(i + 1, "which") || r.is(i + 2, "which"))) cl.unordered = true;
       // "in that order", "in this order", "in order", "one after the other", "sequentially".
-      if ((w == "order" && (r.is(i - 1, "in") || r.is(i - 2, "in") || r.is(i - 3, "in")) &&
-           !r.is(i - 1, "any") &&
-           !r.is(i - 1, "no") && !r.is(i - 1, "whatever") && !r.is(i - 1, "random")) ||
+      // ("in that order", "in exactly this order", "in the order given", "in order")
+      if ((w == "order" && (r.is(i - 1, "in") || r.is(i - 1, "that") || r.is(i - 1, "this") ||
+                            r.is(i - 1, "same") || r.is(i - 1, "given") ||
+                            (r.is(i - 1, "the") && r.is(i - 2, "in"))) &&
+           !cl.unordered) ||
           w == "sequentially" || w == "consecutively" || w == "respectively" ||
           (w == "after" && (r.is(i - 1, "one") && (r.is(i + 1, "another") ||
                                                    (r.is(i + 1, "the") && r.is(i + 2, "other")))))) {
@@ -595,6 +610,13 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (named_before(j, cl.first)) stays_put[c] = true;
       if (stays_put[c]) cl.permission = true;
     }
+  }
+  // ", in exactly that order" after the list it orders.
+  for (std::size_t c = 1; c < out.clauses.size(); ++c) {
+    const bool names = std::any_of(mentions.begin(), mentions.end(), [&](const mention& m) {
+      return m.first >= out.clauses[c].first && m.first < out.clauses[c].last;
+    });
+    if (!names && out.clauses[c].ordered) out.clauses[c - 1].ordered = true;
   }
   // "stay there or continue to X" and "... or stay in X" after a permission: options only.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
@@ -684,6 +706,7 @@ labelling role_labeller::label(std::string_view instruction) const {
     }
     for (std::size_t i = window; i < m.first && coordinated; ++i) {
       const std::string_view w = r.word(i);
+      if (aside[i]) continue;
       if (w == "or" || w == "/" || w == "nor") {
         disjoined = disjoined || w != "nor";
         coordinator = true;
@@ -699,7 +722,8 @@ labelling role_labeller::label(std::string_view instruction) const {
     // "at least one of A and B", "either of A and B", "any one of A, B and C": a choice.
     if (coordinated && !disjoined) {
       for (std::size_t i = cl.first; i + 1 < prev->first + 1 && i < n; ++i) {
-        if (r.is(i, "one") && r.is(i + 1, "of") && !r.is(i - 1, "each") && !r.is(i - 1, "every")) {
+        if ((r.is(i, "one") || r.is(i, "1")) && r.is(i + 1, "of") && !r.is(i - 1, "each") &&
+            !r.is(i - 1, "every")) {
           disjoined = true;
         }
         if ((r.is(i, "either") || r.is(i, "any")) && r.is(i + 1, "of")) disjoined = true;

@@ -681,10 +681,15 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     }
   }
   if (goals.size() > 1) {
-    std::vector<std::string> names;
-    for (const goal& gl : goals) names.push_back(gl.text);
+    std::string text;
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      if (i > 0) text += goals[i].with_previous ? " and, in any order with it, " : ", then ";
+      text += goals[i].text;
+    }
+    const bool any_order = std::any_of(goals.begin() + 1, goals.end(),
+                                       [](const goal& gl) { return gl.with_previous; });
     p.steps.push_back({.kind = "relation",
-                       .text = "visit in this order: " + join_names(names, ", then "),
+                       .text = std::string(any_order ? "visit: " : "visit in this order: ") + text,
                        .formula = ""});
   }
 
