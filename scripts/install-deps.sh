@@ -8,7 +8,7 @@ packages=(
   nlohmann-json3-dev libcurl4-openssl-dev libsqlite3-dev libcpp-httplib-dev
   libcli11-dev libfmt-dev libtomlplusplus-dev libexpected-dev
   librapidcheck-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-  spin lbt graphviz
+  spin lbt graphviz wordnet-base
 )
 
 missing=()

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <unordered_set>
 
+#include "english.hpp"
 #include "lexicon_internal.hpp"
 
 namespace cottl::nlp {
@@ -68,6 +69,8 @@ candidates token_candidates(const lexicon& lex, const token& t, std::string& key
     }
   }
   const std::string& w = key_out;
+  // A real English word is what it says, not a slip for a domain word ("branch", "ranch").
+  if (detail::is_english_word(w) || detail::is_english_word(t.norm)) return c;
   // A doubled letter written once in a short word ("spil" for "spill", "wel" for "well"):
   // the one slip that words under five letters are allowed.
   if (w.size() >= 3 && w.size() < 5 && !detail::function_word(w) &&

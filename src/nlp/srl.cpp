@@ -46,6 +46,19 @@ bool is_stop_word(std::string_view w) {
          w == "quitting" || w == "end" || w == "ending" || w == "pause" || w == "pausing";
 }
 
+// Verbs of staying put, base or -ing form ("keep hovering at X", "park there").
+bool is_staying_word(std::string_view w) {
+  for (std::string_view stem : {"hover", "park", "settle", "sit", "rest", "stay", "remain",
+                                "wait", "linger", "idle", "perch", "stand"}) {
+    if (w == stem) return true;
+    if (w.size() > stem.size() && w.starts_with(stem)) {
+      const std::string_view tail = w.substr(stem.size());
+      if (tail == "ing" || tail == "ting" || tail == "s" || tail == "ed") return true;
+    }
+  }
+  return false;
+}
+
 // Words after a place that say it must not be entered: "X is off limits", "X is closed".
 bool is_forbidding_word(std::string_view w) {
   return w == "forbidden" || w == "prohibited" || w == "closed" || w == "blocked" ||
@@ -192,7 +205,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
       c.avoid = true;
     } else if (v.kind == verb_kind::maintain &&
-               !(std::string_view(v.lemma) == "keep" &&
+               !(std::string_view(v.lemma) == "keep" && !is_staying_word(next) &&
                  (r.verb(i + 1).kind != verb_kind::none ||
                   (next.size() > 4 && next.ends_with("ing")))) &&
                !(i > 0 && (r.is(i - 1, "is") || r.is(i - 1, "are") || r.is(i - 1, "was")))) {
@@ -201,14 +214,24 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       c.maintain = true;
     } else if (w == "be" && c.always) {
       c.maintain = true;  // "always be in X"
-    } else if ((w == "hover" || w == "park" || w == "settle" || w == "sit" || w == "rest") &&
-               (next == "there" || next == "here")) {
-      c.maintain = true;  // "hover there", "park here"
-    } else if (v.kind == verb_kind::depart || w == "outside" || w == "off" ||
+    } else if (is_staying_word(w) &&
+               (next == "there" || next == "here" || next == "at" || next == "in" ||
+                next == "on" || next == "over" || next == "above" || next == "by" ||
+                next == "inside")) {
+      c.maintain = true;  // "hover there", "park here", "keep hovering at X"
+    } else if (v.kind == verb_kind::depart || w == "outside" ||
+               (w == "off" && !r.is(i - 1, "hold")) ||
                (w == "out" && next == "of" && !c.avoid)) {
       c.depart = true;
     }
     if (w == "away" && next == "from") c.avoid = true;
+    if (w == "hold" && next == "off") c.avoid = true;  // "hold off on X"
+    // "on the way, stop at X", "on your way visit X": a waypoint ("on the way to X" names
+    // the goal instead).
+    if (w == "way" && (r.is(i - 1, "the") || r.is(i - 1, "your")) && r.is(i - 2, "on") &&
+        next != "to" && next != "there" && next != "back") {
+      c.path = true;
+    }
     // "under no circumstances", "at no point", "at no time": never.
     if ((w == "circumstances" || w == "circumstance") && i > from && r.is(i - 1, "no")) {
       c.neg = true;
@@ -282,8 +305,11 @@ void resolve_pronouns(grounding& g) {
     if (v.kind == detail::verb_kind::maintain && std::string_view(v.lemma) != "wait") {
       return w == "there" || w == "here" || w == "put";
     }
-    if ((prev == "hover" || prev == "park" || prev == "settle" || prev == "sit" ||
-         prev == "rest") && (w == "there" || w == "here")) {
+    if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
+    // "hover over it", "stay in it", "wait at it"
+    if (w == "it" && i >= 2 && is_staying_word(g.tokens[i - 2].norm) &&
+        (prev == "over" || prev == "at" || prev == "in" || prev == "on" || prev == "above" ||
+         prev == "inside" || prev == "by")) {
       return true;
     }
     if (v.kind == detail::verb_kind::depart && (w == "it" || w == "there" || w == "here")) {
@@ -362,7 +388,7 @@ labelling role_labeller::label(std::string_view instruction) const {
         return false;
       }
       for (std::size_t k = i; k-- > current.first;) {
-        if (r.path_preposition(k)) return true;
+        if (r.path_preposition(k) || (r.is(k, "way") && r.is(k - 1, "by"))) return true;
         if (r.verb(k).kind != verb_kind::none || r.is(k, "to") || r.is(k, "into")) return false;
       }
       return false;
@@ -456,6 +482,7 @@ labelling role_labeller::label(std::string_view instruction) const {
           continue;
         }
         if (w == "when" && i > 0 && r.is(i - 1, "then")) continue;
+        if (w == "then" && i > 0 && r.is(i - 1, "from")) continue;  // "from then on"
         // "until after", "and then", "then after": one connective.
         if (i > current.first && current.cue.size() > 0 && i == current.first + 1) {
           link cur = current.link;
@@ -524,7 +551,7 @@ labelling role_labeller::label(std::string_view instruction) const {
           close(i, link::then, "");
           continue;
         }
-        if (conditional_clause && w == "you" && r.mention(i - 1) >= 0 &&
+        if (conditional_clause && (w == "you" || w == "it" || w == "we") && r.mention(i - 1) >= 0 &&
             (r.is(i + 1, "must") || r.is(i + 1, "should") || r.is(i + 1, "need") ||
              r.is(i + 1, "have") || r.is(i + 1, "will") || r.is(i + 1, "then") ||
              r.verb(i + 1).kind != verb_kind::none)) {
@@ -553,7 +580,10 @@ labelling role_labeller::label(std::string_view instruction) const {
     }
     for (std::size_t i = cl.first; i < cl.last; ++i) {
       const std::string_view w = r.word(i);
-      if (detail::is_permission_word(w) && !r.is(i + 1, "not") && !r.is(i + 1, "t") &&
+      // ("can you take a look at X", "could you go to X": a request, not a permission)
+      const bool request = (w == "can" || w == "could") && r.is(i + 1, "you");
+      if (detail::is_permission_word(w) && !request && !r.is(i + 1, "not") && !r.is(i + 1, "t") &&
+          !(i > 0 && (r.negator(i - 1) || r.is(i - 1, "t"))) &&
           r.mention(i) < 0) {
         cl.permission = true;
       }
@@ -770,6 +800,18 @@ labelling role_labeller::label(std::string_view instruction) const {
           inner_neg = true;
         }
       }
+      // A subject described, not a place to go: "the bees are agitated today", "the hives
+      // got angry" (unless what is said forbids it, below).
+      bool described = false;
+      if ((r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "was") ||
+           r.is(m.last, "were") || r.is(m.last, "got") || r.is(m.last, "seem") ||
+           r.is(m.last, "seems") || r.is(m.last, "look") || r.is(m.last, "looks")) &&
+          q.last_verb == verb_kind::none && !q.destination_prep && !q.path && !q.neg) {
+        const std::string_view a = r.word(m.last + 1);
+        described = !(a == "where" || a == "your" || a == "the" || a == "my" || a == "our" ||
+                      a == "a" || a == "an" || a == "to" || a == "visited" || a == "reached" ||
+                      a == "next" || a == "first" || a == "last" || a == "also");
+      }
       // "X is off limits", "X is closed today", "X are forbidden": X is avoided.
       if (r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "will")) {
         for (std::size_t i = m.last + 1; i < m.last + 5 && i < cl.last; ++i) {
@@ -781,6 +823,10 @@ labelling role_labeller::label(std::string_view instruction) const {
             inner_neg = true;
           }
         }
+      }
+      if (described && !inner_neg) {
+        // the subject takes no role
+        continue;
       }
       // "exit into X", "leave the hall to X": a preposition of destination after the verb of
       // departure names where the motion ends, not where it starts.
@@ -820,9 +866,19 @@ labelling role_labeller::label(std::string_view instruction) const {
         for (std::size_t i = cl.first; i < m.first; ++i) {
           const std::string_view w = r.word(i);
           if (w == "eventually" || w == "ultimately" || w == "finally" ||
-              (w == "end" && r.is(i + 1, "up"))) {
+              (w == "end" && r.is(i + 1, "up")) || w == "settle" || w == "park") {
             lab.eventual = true;
           }
+        }
+        // "..., then stay at X": a stay that follows goals begins when they are done.
+        const bool has_goal_before = std::any_of(
+            out.roles.begin(), out.roles.end(), [&](const role_label& o) {
+              return o.clause < c && (o.role == role::destination || o.role == role::path ||
+                                      o.role == role::theme);
+            });
+        if (has_goal_before && c > 0 && !cl.cue.empty() &&
+            (cl.link == link::then || cl.link == link::after)) {
+          lab.eventual = true;
         }
       }
       if (lab.role == role::avoid || lab.role == role::stay) {
@@ -878,10 +934,15 @@ labelling role_labeller::label(std::string_view instruction) const {
     }
   }
 
-  // "until you have visited Y, do not enter X": an opening "until" bounds the clause after it.
-  if (out.clauses.size() >= 2 && out.clauses[0].link == link::until) {
+  // "until you have visited Y, do not enter X", "... but until you reach Y keep away from X",
+  // "Until you've done that, stay away from X": an "until" clause bounds the one after it.
+  for (std::size_t c = 0; c + 1 < out.clauses.size(); ++c) {
+    if (out.clauses[c].link != link::until) continue;
+    const nlp::link next = out.clauses[c + 1].link;
+    if (next != link::then && next != link::none) continue;
+    if (next == link::then && !out.clauses[c + 1].cue.empty()) continue;
     for (role_label& lab : out.roles) {
-      if (lab.clause == 1 && (lab.role == role::avoid || lab.role == role::stay)) {
+      if (lab.clause == c + 1 && (lab.role == role::avoid || lab.role == role::stay)) {
         lab.scope = scope::until;
       }
     }

@@ -6,6 +6,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "lexicon_internal.hpp"
+
 namespace cottl::nlp::detail {
 
 namespace {
@@ -43,7 +45,7 @@ const std::unordered_map<std::string_view, verb_entry>& verbs() {
     add(verb_kind::avoid, "avoid-52", {"avoid", "skip", "bypass", "evade", "dodge", "shun",
                                        "ignore", "omit", "exclude", "circumvent"});
     add(verb_kind::maintain, "exist-47.1", {"stay", "remain", "wait", "keep", "linger", "stick",
-                                            "dwell", "reside", "loiter"});
+                                            "dwell", "reside", "loiter", "settle", "park"});
     add(verb_kind::depart, "leave-51.2", {"leave", "exit", "depart", "quit", "abandon"});
     return t;
   }();
@@ -126,7 +128,14 @@ bool is_repeat_word(std::string_view w) {
                         "periodically", "regularly", "patrol", "patrolling", "again",
                         "endlessly", "perpetually", "ceaselessly", "nonstop", "cyclically",
                         "incessantly", "eternally"};
-  return in(s, w);
+  if (in(s, w)) return true;
+  // A slip in one of the long ones: "repetedly", "continualy", "indefinately".
+  if (w.size() < 8) return false;
+  for (std::string_view long_word : {"repeatedly", "continually", "indefinitely", "periodically",
+                                     "perpetually", "endlessly"}) {
+    if (edit_distance(w, long_word, 2) <= 2) return true;
+  }
+  return false;
 }
 
 bool is_permission_word(std::string_view w) {

@@ -31,6 +31,7 @@ struct goal {
   formula f;
   std::string text;
   std::size_t clause = 0;
+  std::size_t token = 0;  ///< where it is named
   role kind = role::destination;
   bool repeated = false;
   bool with_previous = false;  ///< visited in any order with the previous goal ("A and B")
@@ -44,6 +45,7 @@ struct constraint {
   nlp::scope scope = nlp::scope::unmarked;
   bool route = false;
   bool eventual = false;  ///< a stay that starts once the place is reached
+  std::size_t token = 0;  ///< where it is named
   int target = -1;  ///< for until: the goal index it lasts until
   std::size_t clause = 0;
 };
@@ -103,12 +105,29 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
         only_paths = true;
       }
     }
-    for (const nlp::role_label& r : l.roles) {
-      if (r.clause == c - 1 && r.role == role::destination) prev_goal = true;
+    // The motion it belongs to: the clause before, or the last one with a destination when
+    // only stays and avoids come between ("go to A and stay there, but on the way pass B").
+    std::size_t motion = c - 1;
+    for (std::size_t k = c; k-- > 0;) {
+      bool goal_here = false, other = false;
+      for (const nlp::role_label& r : l.roles) {
+        if (r.clause != k) continue;
+        if (r.role == role::destination) goal_here = true;
+        if (r.role == role::path || r.role == role::theme || r.role == role::source) other = true;
+      }
+      if (goal_here) {
+        prev_goal = true;
+        motion = k;
+        break;
+      }
+      if (other) break;
     }
     if (only_paths && prev_goal) {
-      const std::size_t pc = pos(c), pp = pos(c - 1);
-      if (pc == pp + 1) std::swap(order[pc], order[pp]);
+      const std::size_t pc = pos(c), pp = pos(motion);
+      if (pc > pp) {
+        order.erase(order.begin() + static_cast<long>(pc));
+        order.insert(order.begin() + static_cast<long>(pp), c);
+      }
     }
   }
   for (std::size_t c = 0; c < l.clauses.size(); ++c) {
@@ -193,20 +212,24 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
                                    : formula::conj(condition, lit);
     condition_text += (condition_text.empty() ? "" : r.disjoined ? " or " : " and ") + r.text;
   }
-  auto part = [&l](auto keep) {
+  // (the part governed by the condition has no further response; the rest may have one:
+  // "whenever A, go to B. Also, whenever C, go to D")
+  auto part = [&l, w](auto keep, bool all_links) {
     nlp::labelling sub = l;
     sub.roles.clear();
     for (const nlp::role_label& r : l.roles) {
       if (keep(r.clause)) sub.roles.push_back(r);
     }
-    for (nlp::clause& cl : sub.clauses) {
-      if (cl.link == nlp::link::whenever) cl.link = nlp::link::none;
+    for (std::size_t k = 0; k < sub.clauses.size(); ++k) {
+      if ((all_links || k == w) && sub.clauses[k].link == nlp::link::whenever) {
+        sub.clauses[k].link = nlp::link::none;
+      }
     }
     return sub;
   };
-  const nlp::labelling then_part = part([&](std::size_t k) { return governed[k]; });
+  const nlp::labelling then_part = part([&](std::size_t k) { return governed[k]; }, true);
   const nlp::labelling rest_part =
-      part([&](std::size_t k) { return k != w && !governed[k]; });
+      part([&](std::size_t k) { return k != w && !governed[k]; }, false);
   plan p;
   p.confidence = 0.9;
   plan response = make_plan(then_part, d, c, g);
@@ -514,10 +537,10 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     for (const nlp::role_label* r : in_clause) {
       switch (r->role) {
         case role::avoid:
-          avoids.push_back({r->proposition, r->text, r->scope, r->route, false, -1, ci});
+          avoids.push_back({r->proposition, r->text, r->scope, r->route, false, r->first, -1, ci});
           break;
         case role::stay:
-          stays.push_back({r->proposition, r->text, r->scope, false, r->eventual, -1, ci});
+          stays.push_back({r->proposition, r->text, r->scope, false, r->eventual, r->first, -1, ci});
           break;
         case role::source:
           if (!c.source_visited || (r->predicate >= 0 &&
@@ -549,10 +572,10 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
                       (goals.back().clause == ci || cl.link == nlp::link::conj ||
                        (cl.link == nlp::link::then && cl.cue.empty())))) {
             // ("eventually be at A and eventually be at B": two goals, each in its own time)
-            goals.push_back({a, r->text, ci, r->role, r->repeated, true});
+            goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, true});
             goals.back().sometime = r->sometime;
           } else {
-            goals.push_back({a, r->text, ci, r->role, r->repeated, false});
+            goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, false});
             goals.back().sometime = r->sometime;
           }
           break;
@@ -583,7 +606,7 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     const bool avoided = std::any_of(avoids.begin(), avoids.end(),
                                      [&](const constraint& a) { return a.name == x; });
     if (!is_goal && !avoided && !goals.empty()) {
-      avoids.push_back({x, x, nlp::scope::until, false, false, -1, 0});
+      avoids.push_back({x, x, nlp::scope::until, false, false, 0, -1, 0});
     }
   }
 
@@ -646,15 +669,16 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     int reached = -1;
     for (std::size_t i = 0; i < goals.size(); ++i) {
       if (goals[i].f == formula::ap(it->name) &&
-          position_of(goals[i].clause) < position_of(it->clause)) {
+          (position_of(goals[i].clause) < position_of(it->clause) ||
+           (goals[i].clause == it->clause && goals[i].token < it->token))) {
         reached = static_cast<int>(i);
       }
     }
     const bool last = reached >= 0 && static_cast<std::size_t>(reached) + 1 == goals.size();
     if (it->scope != nlp::scope::until && (last || it->eventual)) {
       if (!last) {
-        goals.push_back({formula::ap(it->name), it->text, it->clause, role::destination, false,
-                         false, false});
+        goals.push_back({formula::ap(it->name), it->text, it->clause, it->token,
+                         role::destination, false, false, false});
       }
       goals.back().persist = true;
       p.steps.push_back({.kind = "relation",
