@@ -48,8 +48,9 @@ bool is_stop_word(std::string_view w) {
 
 // Verbs of staying put, base or -ing form ("keep hovering at X", "park there").
 bool is_staying_word(std::string_view w) {
+  // ("wait there" is a pause before what comes next, so "wait" is not among them)
   for (std::string_view stem : {"hover", "park", "settle", "sit", "rest", "stay", "remain",
-                                "wait", "linger", "idle", "perch", "stand"}) {
+                                "linger", "idle", "perch", "stand"}) {
     if (w == stem) return true;
     if (w.size() > stem.size() && w.starts_with(stem)) {
       const std::string_view tail = w.substr(stem.size());
