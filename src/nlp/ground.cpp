@@ -71,15 +71,21 @@ candidates token_candidates(const lexicon& lex, const token& t, std::string& key
   const std::string& w = key_out;
   // A real English word is what it says, not a slip for a domain word ("branch", "ranch").
   if (detail::is_english_word(w) || detail::is_english_word(t.norm)) return c;
-  // A doubled letter written once in a short word ("spil" for "spill", "wel" for "well"):
-  // the one slip that words under five letters are allowed.
-  if (w.size() >= 3 && w.size() < 5 && !detail::function_word(w) &&
+  // A doubled letter written once, or a letter doubled, in a short word ("spil" for "spill",
+  // "sillo" for "silo"): the one slip that words under five letters are allowed.
+  if (w.size() >= 3 && w.size() <= 5 && !detail::function_word(w) &&
       !protected_words().contains(w)) {
     for (std::size_t k = 0; k < w.size(); ++k) {
       if (w[k] < 'a' || w[k] > 'z') break;
-      std::string doubled = w;
-      doubled.insert(k, 1, w[k]);
-      if (const auto* id = lex.find(doubled); id != nullptr && !detail::function_word(doubled)) {
+      std::string other = w;
+      if (k + 1 < w.size() && w[k + 1] == w[k]) {
+        other.erase(k, 1);
+      } else if (w.size() < 5) {
+        other.insert(k, 1, w[k]);
+      } else {
+        continue;
+      }
+      if (const auto* id = lex.find(other); id != nullptr && !detail::function_word(other)) {
         c.near.emplace_back(*id, 0.85);
         return c;
       }
@@ -96,7 +102,12 @@ candidates token_candidates(const lexicon& lex, const token& t, std::string& key
     const std::string& key = lex.keys[k];
     const std::size_t cap = allowed_edits(std::min(w.size(), key.size()));
     if (cap == 0) continue;
-    const std::size_t dist = detail::edit_distance(w, key, cap);
+    // The lemma of a misspelt word may be odd ("beehvies" -> "beehvy"): the written form too.
+    std::size_t dist = detail::edit_distance(w, key, cap);
+    if (dist > cap && t.norm != w) dist = detail::edit_distance(t.norm, key, cap);
+    if (dist > cap && t.norm.size() > 5 && t.norm.back() == 's') {
+      dist = detail::edit_distance(std::string_view(t.norm).substr(0, t.norm.size() - 1), key, cap);
+    }
     if (dist <= cap) c.near.emplace_back(k, dist == 1 ? 0.85 : 0.7);
   }
   if (c.near.empty()) {

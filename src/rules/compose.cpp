@@ -617,10 +617,12 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     for (std::size_t i = 0; i < goals.size(); ++i) {
       if (goals[i].clause == c0 + 1) return static_cast<int>(i);
     }
-    // "until you have visited A, do not enter X": the "until" clause comes first.
-    if (c0 == 1 && l.clauses[0].link == nlp::link::until) {
+    // "until you have visited A, do not enter X", "but until you reach A keep away from X":
+    // the "until" clause comes first.
+    if (c0 >= 1 && l.clauses[c0 - 1].link == nlp::link::until) {
+      if (auto it = restated.find(c0 - 1); it != restated.end()) return it->second;
       for (std::size_t i = 0; i < goals.size(); ++i) {
-        if (goals[i].clause == 0) return static_cast<int>(i);
+        if (goals[i].clause == c0 - 1) return static_cast<int>(i);
       }
     }
     return -1;
@@ -640,7 +642,27 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     }
     if (bounded || reading == avoid_reading::until) {
       int t = goal_in_clause_after(a.clause);
+      const bool named = t >= 0;
       if (t < 0) t = static_cast<int>(goals.size()) - 1;
+      // A goal named by "until" that is not the first step, is visited repeatedly, or is one
+      // of several in any order ("until you've been to both A and B"): the avoidance ends at
+      // that goal itself, whatever else happens around it, so it stands apart: ! X U a.
+      std::vector<std::size_t> named_goals{static_cast<std::size_t>(t)};
+      for (std::size_t k = static_cast<std::size_t>(t) + 1;
+           named && l.clauses[goals[t].clause].link == nlp::link::until && k < goals.size() &&
+           goals[k].with_previous && goals[k].clause == goals[t].clause;
+           ++k) {
+        named_goals.push_back(k);
+      }
+      if (named && (t > 0 || goals[static_cast<std::size_t>(t)].repeated || named_goals.size() > 1)) {
+        for (const std::size_t k : named_goals) {
+          globals.push_back(formula::until(formula::neg(formula::ap(a.name)), goals[k].f));
+          p.steps.push_back({.kind = "relation",
+                             .text = "avoid " + a.text + " until " + goals[k].text + " is reached",
+                             .formula = spot(globals.back())});
+        }
+        continue;
+      }
       a.target = t;
       const goal& tg = goals[static_cast<std::size_t>(t)];
       p.steps.push_back(
