@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "english.hpp"
+#include "lexicon_internal.hpp"
 #include "srl_lexicon.hpp"
 
 namespace cottl::nlp {
@@ -93,6 +95,16 @@ class reader {
         return {};
       }
     }
+    // "stop by X", "swing past X", "pop into X": a visit (but "never stop visiting" is not).
+    const std::string_view w = g_.tokens[i].norm;
+    if (w == "stop" || w == "swing" || w == "pop" || w == "stopping" || w == "swinging") {
+      const std::string_view nx = i + 1 < size() ? std::string_view(g_.tokens[i + 1].norm) : "";
+      if (nx == "by" || nx == "at" || nx == "in" || nx == "into" || nx == "over" ||
+          nx == "past" || nx == "off") {
+        static const detail::verb_entry visit{verb_kind::motion, "stop", "reach-51.8"};
+        return visit;
+      }
+    }
     return detail::lookup_verb(g_.tokens[i]);
   }
   // A negator, including the split contraction "don t" / "isn t".
@@ -132,7 +144,17 @@ class reader {
   std::vector<int> mention_at_;
 };
 
+// A slip in a long connective that leaves no English word ("befor", "unitl", "whenver").
+std::string_view connective_spelling(std::string_view w) {
+  if (w.size() < 5 || detail::is_english_word(w)) return w;
+  for (std::string_view c : {"before", "until", "whenever"}) {
+    if (w != c && detail::edit_distance(w, c, 1) <= 1) return c;
+  }
+  return w;
+}
+
 bool is_connective(std::string_view w, link& l) {
+  w = connective_spelling(w);
   if (w == "whenever" || w == "whensoever") {
     l = link::whenever;
     return true;
@@ -181,6 +203,17 @@ struct cues {
   bool prep_after_verb = false;
 };
 
+// "drop off at X", "drop this off at X", "hand it off": a delivery, not a departure.
+bool dropping_off(const reader& r, std::size_t i) {
+  for (std::size_t k = i; k-- > 0 && k + 3 > i;) {
+    const std::string_view w = r.word(k);
+    if (w == "drop" || w == "dropping" || w == "dropped" || w == "hand" || w == "handing") {
+      return true;
+    }
+  }
+  return false;
+}
+
 cues read_cues(const reader& r, std::size_t from, std::size_t to) {
   cues c;
   for (std::size_t i = from; i < to; ++i) {
@@ -205,6 +238,10 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     const bool away = next == "away" || next == "clear" || next == "out" || next == "off";
     if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
       c.avoid = true;
+    } else if (v.kind == verb_kind::maintain && std::string_view(v.lemma) == "keep" &&
+               (next == "an" || next == "a" || next == "watch" || next == "tabs" ||
+                next == "track")) {
+      // "keep an eye on X", "keep watch over X": watching, not staying
     } else if (v.kind == verb_kind::maintain &&
                !(std::string_view(v.lemma) == "keep" && !is_staying_word(next) &&
                  (r.verb(i + 1).kind != verb_kind::none ||
@@ -221,7 +258,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                 next == "inside")) {
       c.maintain = true;  // "hover there", "park here", "keep hovering at X"
     } else if (v.kind == verb_kind::depart || w == "outside" ||
-               (w == "off" && !r.is(i - 1, "hold")) ||
+               (w == "off" && !r.is(i - 1, "hold") && !dropping_off(r, i)) ||
                (w == "out" && next == "of" && !c.avoid)) {
       c.depart = true;
     }
@@ -291,6 +328,12 @@ void resolve_pronouns(grounding& g) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
+    // "going back to it", "return to it": the place just named.
+    if (w == "it" && prev == "to" && i >= 2 &&
+        (g.tokens[i - 2].norm == "back" ||
+         detail::lookup_verb(g.tokens[i - 2]).kind == detail::verb_kind::motion)) {
+      return true;
+    }
     // "never go near it", "do not go there": the place just named.
     if ((w == "it" || w == "there") && (prev == "near" || prev == "into")) return true;
     // "do not go there", "never go there" (but "to get there", "before you get there" mean
@@ -302,8 +345,13 @@ void resolve_pronouns(grounding& g) {
       }
     }
     const detail::verb_entry v = detail::lookup_verb(g.tokens[i - 1]);
-    // ("wait there" is a pause before what comes next, not staying for good.)
-    if (v.kind == detail::verb_kind::maintain && std::string_view(v.lemma) != "wait") {
+    // ("wait there" is a pause before what comes next, not staying for good, unless it says
+    // so: "wait there for good", "wait there forever".)
+    const bool for_good = i + 1 < g.tokens.size() &&
+                          (g.tokens[i + 1].norm == "forever" || g.tokens[i + 1].norm == "for" ||
+                           g.tokens[i + 1].norm == "permanently" ||
+                           g.tokens[i + 1].norm == "indefinitely");
+    if (v.kind == detail::verb_kind::maintain && (std::string_view(v.lemma) != "wait" || for_good)) {
       return w == "there" || w == "here" || w == "put";
     }
     if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
@@ -420,12 +468,26 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (w == "." || w == ";" || w == "!" || w == "?") {
         close(i, link::then, "");
         current.first = i + 1;
+        current.sentence = true;
         continue;
       }
       if (w == ",") {
-        // A list comma ("X, Y and Z") keeps the clause.
-        if (r.mention(i + 1) >= 0 || ((r.is(i + 1, "and") || r.is(i + 1, "or")) &&
-                                      (r.mention(i + 2) >= 0 || aside[std::min(i + 2, n - 1)]))) {
+        // A list comma ("X, Y and Z", "X, the Y or the Z") keeps the clause; a comma before
+        // the subject of a new clause ("…, radiology must not be entered") does not.
+        std::size_t after = i + 1;
+        while (r.is(after, "the") || r.is(after, "a") || r.is(after, "an")) ++after;
+        bool subject = false;
+        if (r.mention(after) >= 0) {
+          const std::size_t end = mentions[static_cast<std::size_t>(r.mention(after))].last;
+          for (std::string_view v : {"must", "should", "is", "are", "was", "were", "may", "can",
+                                     "cannot", "will", "has", "have", "needs", "shall", "got",
+                                     "seem", "seems", "look", "looks"}) {
+            subject = subject || r.is(end, v);
+          }
+        }
+        if ((r.mention(after) >= 0 && !subject) || aside[std::min(i + 1, n - 1)] ||
+            ((r.is(i + 1, "and") || r.is(i + 1, "or")) &&
+             (r.mention(i + 2) >= 0 || aside[std::min(i + 2, n - 1)]))) {
           continue;
         }
         close(i, link::then, "");
@@ -469,6 +531,26 @@ labelling role_labeller::label(std::string_view instruction) const {
         continue;
       }
       link l = link::none;
+      // "when ever" is "whenever"; "if you are ever in X", "if at any time": whenever too.
+      if (w == "when" && r.is(i + 1, "ever")) {
+        close(i, link::whenever, "when ever");
+        ++i;
+        continue;
+      }
+      if (w == "if") {
+        for (std::size_t k = i + 1; k < n && k < i + 5 && r.mention(k) < 0; ++k) {
+          if (r.is(k, "ever") || (r.is(k, "any") && r.is(k + 1, "time"))) {
+            close(i, link::whenever, "if ever");
+            l = link::whenever;
+            break;
+          }
+        }
+        if (l == link::whenever) continue;
+        // "I wonder if you could …": a polite request, not a condition.
+        if (i > 0 && (r.is(i - 1, "wonder") || r.is(i - 1, "wondering") || r.is(i - 1, "see"))) {
+          continue;
+        }
+      }
       if (is_connective(w, l) && !r.path_preposition(i)) {
         // "do not enter X unless you have been to Y": not X until Y.
         if (w == "unless") {
@@ -530,6 +612,14 @@ labelling role_labeller::label(std::string_view instruction) const {
           close(i, link::then, "");
           continue;
         }
+        // "whenever you are at X also check Y", "if you reach X please go to Y"
+        if (conditional_clause && r.mention(i - 1) >= 0 &&
+            (w == "also" || w == "please" || w == "just" || w == "immediately" || w == "then") &&
+            r.verb(i + 1).kind != verb_kind::none &&
+            detail::base_form(r.word(i + 1)) == r.word(i + 1)) {
+          close(i, link::then, "");
+          continue;
+        }
         // "... the red room always avoid X", "... X never enter Y": an adverb of frequency
         // and a bare imperative after a mention also start a new command.
         if ((w == "always" || w == "never") && r.mention(i - 1) >= 0) {
@@ -582,7 +672,13 @@ labelling role_labeller::label(std::string_view instruction) const {
     for (std::size_t i = cl.first; i < cl.last; ++i) {
       const std::string_view w = r.word(i);
       // ("can you take a look at X", "could you go to X": a request, not a permission)
-      const bool request = (w == "can" || w == "could") && r.is(i + 1, "you");
+      bool polite = false;
+      for (std::size_t k = cl.first; k < cl.last; ++k) {
+        polite = polite || r.is(k, "wonder") || r.is(k, "possibly") || r.is(k, "kindly") ||
+                 r.is(k, "please");
+      }
+      const bool request = (w == "can" || w == "could" || w == "would") &&
+                           (r.is(i + 1, "you") || (r.is(i - 1, "you") && polite));
       if (detail::is_permission_word(w) && !request && !r.is(i + 1, "not") && !r.is(i + 1, "t") &&
           !(i > 0 && (r.negator(i - 1) || r.is(i - 1, "t"))) &&
           r.mention(i) < 0) {
@@ -809,11 +905,29 @@ labelling role_labeller::label(std::string_view instruction) const {
            r.is(m.last, "seems") || r.is(m.last, "look") || r.is(m.last, "looks")) &&
           q.last_verb == verb_kind::none && !q.destination_prep && !q.path && !q.neg) {
         const std::string_view a = r.word(m.last + 1);
-        described = !(a == "where" || a == "your" || a == "the" || a == "my" || a == "our" ||
+        described = !(a == "where" || a == "never" || a == "not" || a == "t" || a == "your" ||
+                      a == "the" || a == "my" || a == "our" ||
                       a == "a" || a == "an" || a == "to" || a == "visited" || a == "reached" ||
                       a == "next" || a == "first" || a == "last" || a == "also");
       }
       // "X is off limits", "X is closed today", "X are forbidden": X is avoided.
+      // "X is never to be used", "X must not be entered", "X should never be visited".
+      if ((r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "must") ||
+           r.is(m.last, "should") || r.is(m.last, "may") || r.is(m.last, "can") ||
+           r.is(m.last, "cannot")) &&
+          q.last_verb == verb_kind::none && !q.destination_prep) {
+        const std::size_t a = m.last + 1;
+        if (r.is(m.last, "cannot") || r.is(a, "never") || (r.is(a, "not") && !r.is(a + 1, "only")) ||
+            r.is(a, "t")) {
+          inner_neg = true;
+        }
+      }
+      // "X is where you must remain", "X is where you should go": what is said of X follows.
+      bool where_clause = false;
+      if ((r.is(m.last, "is") || r.is(m.last, "are")) && r.is(m.last + 1, "where") &&
+          q.last_verb == verb_kind::none) {
+        where_clause = true;
+      }
       if (r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "will")) {
         for (std::size_t i = m.last + 1; i < m.last + 5 && i < cl.last; ++i) {
           const std::string_view a = r.word(i);
@@ -833,7 +947,13 @@ labelling role_labeller::label(std::string_view instruction) const {
       // departure names where the motion ends, not where it starts.
       const bool depart =
           q.depart && !(q.last_verb == verb_kind::depart && q.prep_after_verb);
+      const cues after = where_clause ? read_cues(r, m.last, cl.last) : cues{};
       if (inner_neg) {
+        lab.role = role::avoid;
+      } else if (where_clause && (after.maintain || after.within)) {
+        lab.role = role::stay;
+        if (after.always) lab.scope = scope::always;
+      } else if (where_clause && (after.avoid || after.neg)) {
         lab.role = role::avoid;
       } else if (q.neg && (depart || q.away)) {
         lab.role = role::stay;
@@ -913,6 +1033,24 @@ labelling role_labeller::label(std::string_view instruction) const {
     }
     lab.repeated = repeat_clause[c];
     out.roles.push_back(std::move(lab));
+  }
+
+  // "A, B or C", "A, B, or C, any one of them": the last coordinator makes the whole list a
+  // choice.
+  for (std::size_t k = 1; k < out.roles.size(); ++k) {
+    if (!out.roles[k].disjoined) continue;
+    std::size_t j = k;
+    while (j > 0 && out.roles[j].coordinated && out.roles[j - 1].clause == out.roles[k].clause) {
+      --j;
+      if (!out.roles[j + 1].disjoined) {
+        bool comma_only = true;
+        for (std::size_t t = out.roles[j].last; t < out.roles[j + 1].first; ++t) {
+          if (r.is(t, "and") || r.is(t, "&")) comma_only = false;
+        }
+        if (!comma_only) break;
+        out.roles[j + 1].disjoined = true;
+      }
+    }
   }
 
   // "avoid going to Y through X": Y is still the goal, the route through X is what is avoided.

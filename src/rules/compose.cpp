@@ -174,7 +174,8 @@ std::vector<bool> response_scope(const nlp::labelling& l, std::size_t w) {
   if (w + 1 < l.clauses.size()) {
     for (std::size_t c = w + 1; c < l.clauses.size(); ++c) {
       const nlp::link k = l.clauses[c].link;
-      if (c > w + 1 && (k == nlp::link::conj || k == nlp::link::but || k == nlp::link::whenever)) {
+      if (c > w + 1 && (k == nlp::link::conj || k == nlp::link::but || k == nlp::link::whenever ||
+                        l.clauses[c].sentence)) {
         break;
       }
       in[c] = true;
@@ -228,6 +229,7 @@ plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions&
     return sub;
   };
   const nlp::labelling then_part = part([&](std::size_t k) { return governed[k]; }, true);
+  if (then_part.roles.empty()) return make_plan_without_response(l, d, c, g);
   const nlp::labelling rest_part =
       part([&](std::size_t k) { return k != w && !governed[k]; }, false);
   plan p;
@@ -767,6 +769,11 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     formula step;
     if (gl.repeated) {
       step = formula::always(formula::eventually(b));
+    } else if (!guards.empty() && gl.persist) {
+      // avoided on the way there; staying for good is asked apart: (! X U a) & F G a
+      body[0] = gl.f;
+      step = formula::conj(formula::until(formula::conj(guards), formula::conj(body)),
+                           formula::eventually(formula::always(gl.f)));
     } else if (!guards.empty()) {
       step = formula::until(formula::conj(guards), b);
     } else {

@@ -97,6 +97,7 @@ struct clause {
   bool first_marked = false;  ///< "... first" after the verb: do this clause before the others
   bool ordered = false;  ///< "A, B and C in that order": coordinated goals are visited in turn
   bool unordered = false;  ///< "in any order", "the order does not matter": no order at all
+  bool sentence = false;   ///< starts a new sentence
 };
 
 /// The semantic roles of one instruction.
