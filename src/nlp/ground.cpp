@@ -327,6 +327,11 @@ grounding grounder::ground(std::string_view instruction) const {
         }
         if (j != e.body.size()) continue;
         if (!context_holds(e, tokens, cand, i)) continue;
+        // A lone word in the plural names things, not the place ("moving containers" in a
+        // port whose place is "container terminal").
+        if (e.derived && tokens[i].norm != tokens[i].lemma && tokens[i].norm.ends_with('s')) {
+          continue;
+        }
         if (e.derived) score *= 0.9;
         if (m.best == nullptr || better(e, j, score, *m.best, m.length, m.score)) {
           m.best = &e;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "cottl/base/text.hpp"
 #include "english.hpp"
 #include "lexicon_internal.hpp"
 #include "srl_lexicon.hpp"
@@ -52,7 +53,7 @@ bool is_stop_word(std::string_view w) {
 bool is_staying_word(std::string_view w) {
   // ("wait there" is a pause before what comes next, so "wait" is not among them)
   for (std::string_view stem : {"hover", "park", "settle", "sit", "rest", "stay", "remain",
-                                "linger", "idle", "perch", "stand"}) {
+                                "linger", "idle", "perch", "stand", "hang"}) {
     if (w == stem) return true;
     if (w.size() > stem.size() && w.starts_with(stem)) {
       const std::string_view tail = w.substr(stem.size());
@@ -110,6 +111,12 @@ class reader {
   // A negator, including the split contraction "don t" / "isn t".
   [[nodiscard]] bool negator(std::size_t i) const {
     const std::string_view w = word(i);
+    // "in no particular order", "no matter which": no negation of a place.
+    if (w == "no" && (word(i + 1) == "particular" || word(i + 1) == "specific" ||
+                      word(i + 1) == "special" || word(i + 1) == "matter" ||
+                      word(i + 1) == "need" || word(i + 1) == "rush" || word(i + 1) == "problem")) {
+      return false;
+    }
     // "never stop visiting X", "without ceasing": the negation cancels the stopping.
     if (is_stop_word(word(i + 1)) || (w == "t" && is_stop_word(word(i + 1)))) return false;
     if (detail::is_negator(w)) return true;
@@ -255,10 +262,11 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     } else if (is_staying_word(w) &&
                (next == "there" || next == "here" || next == "at" || next == "in" ||
                 next == "on" || next == "over" || next == "above" || next == "by" ||
-                next == "inside")) {
+                next == "inside" || next == "around" || next == "about")) {
       c.maintain = true;  // "hover there", "park here", "keep hovering at X"
     } else if (v.kind == verb_kind::depart || w == "outside" ||
-               (w == "off" && !r.is(i - 1, "hold") && !dropping_off(r, i)) ||
+               (w == "off" && !r.is(i - 1, "hold") && !dropping_off(r, i) &&
+                r.verb(i - 1).kind != verb_kind::maintain) ||
                (w == "out" && next == "of" && !c.avoid)) {
       c.depart = true;
     }
@@ -328,6 +336,11 @@ void resolve_pronouns(grounding& g) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
+    // "keep off it", "stay away from it", "avoid it": the place just named.
+    if (w == "it" && (prev == "off" || (prev == "from" && i >= 2 && g.tokens[i - 2].norm == "away") ||
+                      detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::avoid)) {
+      return true;
+    }
     // "going back to it", "return to it": the place just named.
     if (w == "it" && prev == "to" && i >= 2 &&
         (g.tokens[i - 2].norm == "back" ||
@@ -356,9 +369,9 @@ void resolve_pronouns(grounding& g) {
     }
     if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
     // "hover over it", "stay in it", "wait at it"
-    if (w == "it" && i >= 2 && is_staying_word(g.tokens[i - 2].norm) &&
+    if ((w == "it" || w == "there") && i >= 2 && is_staying_word(g.tokens[i - 2].norm) &&
         (prev == "over" || prev == "at" || prev == "in" || prev == "on" || prev == "above" ||
-         prev == "inside" || prev == "by")) {
+         prev == "inside" || prev == "by" || prev == "around" || prev == "about")) {
       return true;
     }
     if (v.kind == detail::verb_kind::depart && (w == "it" || w == "there" || w == "here")) {
@@ -444,9 +457,14 @@ labelling role_labeller::label(std::string_view instruction) const {
     };
     auto close = [&](std::size_t at, link next_link, std::string cue) {
       current.last = at;
+      // The clause's own connective ("after that", "then") is no content: "After that, stay".
+      std::vector<std::string_view> cue_words;
+      for (std::string_view cw : split(current.cue, ' ')) cue_words.push_back(cw);
       bool has_content = false;
       for (std::size_t i = current.first; i < at; ++i) {
-        if (!detail::is_punctuation(r.word(i))) has_content = true;
+        const bool is_cue = i < current.first + cue_words.size() &&
+                            std::find(cue_words.begin(), cue_words.end(), r.word(i)) != cue_words.end();
+        if (!detail::is_punctuation(r.word(i)) && !is_cue) has_content = true;
       }
       if (has_content) {
         out.clauses.push_back(current);
@@ -704,9 +722,10 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (w == "matter" && (r.is(i + 1, "which") || r.is(i + 2, "which"))) cl.unordered = true;
       // "in that order", "in this order", "in order", "one after the other", "sequentially".
       // ("in that order", "in exactly this order", "in the order given", "in order")
-      if ((w == "order" && (r.is(i - 1, "in") || r.is(i - 1, "that") || r.is(i - 1, "this") ||
-                            r.is(i - 1, "same") || r.is(i - 1, "given") ||
-                            (r.is(i - 1, "the") && r.is(i - 2, "in"))) &&
+      if (((w == "order" || w == "sequence") &&
+           (r.is(i - 1, "in") || r.is(i - 1, "that") || r.is(i - 1, "this") ||
+            r.is(i - 1, "same") || r.is(i - 1, "given") ||
+            (r.is(i - 1, "the") && r.is(i - 2, "in"))) &&
            !cl.unordered) ||
           w == "sequentially" || w == "consecutively" || w == "respectively" ||
           (w == "after" && (r.is(i - 1, "one") && (r.is(i + 1, "another") ||
@@ -781,6 +800,18 @@ labelling role_labeller::label(std::string_view instruction) const {
   }
 
   // 3. Roles.
+  // "keep going and stop when…", "keep moving until…": carrying on, not a repetition.
+  auto carrying_on = [&](std::size_t i) {
+    const std::string_view w = r.word(i);
+    if (w != "going" && w != "moving" && w != "on" && w != "flying" && w != "walking" &&
+        w != "driving" && w != "heading" && w != "travelling" && w != "traveling" &&
+        w != "rolling" && w != "running") {
+      return false;
+    }
+    const std::string_view a = r.word(i + 1);
+    return a.empty() || a == "and" || a == "until" || a == "till" || a == "," || a == "." ||
+           a == "straight" || a == "forward" || a == "ahead" || a == "on";
+  };
   std::vector<bool> repeat_clause(out.clauses.size(), false);
   for (std::size_t c = 0; c < out.clauses.size(); ++c) {
     const clause& cl = out.clauses[c];
@@ -788,13 +819,17 @@ labelling role_labeller::label(std::string_view instruction) const {
       const std::string_view w = r.word(i);
       const std::string_view nx = r.word(i + 1);
       if (detail::is_repeat_word(w) || (w == "over" && r.is(i + 1, "and")) ||
-          (w == "keep" && (r.verb(i + 1).kind != verb_kind::none ||
-                           (nx.size() > 4 && nx.ends_with("ing")))) ||
+          // ("keep going", "keep moving on": carrying on, not a repetition)
+          (w == "keep" && !is_staying_word(nx) && !carrying_on(i + 1) &&
+           (r.verb(i + 1).kind != verb_kind::none || (nx.size() > 4 && nx.ends_with("ing")))) ||
           (w == "back" && nx == "and" && r.is(i + 2, "forth")) ||
           // "never stop visiting X", "without stopping", "don't stop going to X"
           (is_stop_word(w) && i > 0 && detail::is_negator(r.word(i - 1))) ||
           (is_stop_word(w) && r.is(i - 1, "t")) ||
           // "cycle / loop / circle / alternate between (or through) X and Y"
+          w == "repeat" || w == "repeating" ||
+          ((w == "loop" || w == "looping" || w == "circuit" || w == "circle") &&
+           r.mention(i + 1 + (r.is(i + 1, "the") ? 1 : 0)) >= 0) ||
           ((w == "cycle" || w == "cycling" || w == "loop" || w == "looping" ||
             w == "circle" || w == "circling" || w == "alternate" || w == "alternating" ||
             w == "shuttle" || w == "shuttling" || w == "rotate" || w == "rotating") &&
@@ -803,6 +838,14 @@ labelling role_labeller::label(std::string_view instruction) const {
         repeat_clause[c] = true;
       }
     }
+  }
+  // ", repeat forever", "and keep doing that forever": a clause that names nothing repeats the
+  // one before it.
+  for (std::size_t c = 1; c < out.clauses.size(); ++c) {
+    const bool names = std::any_of(mentions.begin(), mentions.end(), [&](const mention& m) {
+      return m.first >= out.clauses[c].first && m.first < out.clauses[c].last;
+    });
+    if (!names && repeat_clause[c]) repeat_clause[c - 1] = true;
   }
   for (std::size_t k = 0; k < mentions.size(); ++k) {
     const mention& m = mentions[k];
@@ -903,7 +946,10 @@ labelling role_labeller::label(std::string_view instruction) const {
       if ((r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "was") ||
            r.is(m.last, "were") || r.is(m.last, "got") || r.is(m.last, "seem") ||
            r.is(m.last, "seems") || r.is(m.last, "look") || r.is(m.last, "looks")) &&
-          q.last_verb == verb_kind::none && !q.destination_prep && !q.path && !q.neg) {
+          q.last_verb == verb_kind::none && !q.destination_prep && !q.path && !q.neg &&
+          // ("until the breakwater is inspected", "once X is reached": the event names X)
+          cl.link != link::until && cl.link != link::once && cl.link != link::after &&
+          cl.link != link::before && cl.link != link::condition && cl.link != link::whenever) {
         const std::string_view a = r.word(m.last + 1);
         described = !(a == "where" || a == "never" || a == "not" || a == "t" || a == "your" ||
                       a == "the" || a == "my" || a == "our" ||
@@ -920,6 +966,10 @@ labelling role_labeller::label(std::string_view instruction) const {
         if (r.is(m.last, "cannot") || r.is(a, "never") || (r.is(a, "not") && !r.is(a + 1, "only")) ||
             r.is(a, "t")) {
           inner_neg = true;
+        }
+        // "X must be avoided", "X is to be avoided", "X has to be skipped"
+        for (std::size_t k = m.last + 1; k < m.last + 5 && k < cl.last; ++k) {
+          if (r.verb(k).kind == verb_kind::avoid && r.is(k - 1, "be")) inner_neg = true;
         }
       }
       // "X is where you must remain", "X is where you should go": what is said of X follows.
@@ -983,6 +1033,15 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (lab.role == role::avoid) lab.route = q.route || whole.route;
       lab.only = q.only_path;
       lab.sometime = q.sometime;
+      // "and make sure you also visit X", "visit X too", "X as well": one more goal, in no
+      // order with the others.
+      if (c > 0 && (cl.link == link::conj || cl.sentence)) {
+        for (std::size_t i = cl.first; i < cl.last; ++i) {
+          if (r.is(i, "also") || r.is(i, "too") || (r.is(i, "as") && r.is(i + 1, "well"))) {
+            lab.additional = true;
+          }
+        }
+      }
       if (lab.role == role::stay) {
         for (std::size_t i = cl.first; i < m.first; ++i) {
           const std::string_view w = r.word(i);
@@ -1127,10 +1186,20 @@ labelling role_labeller::label(std::string_view instruction) const {
 
   // Scope from the clauses that follow: "avoid X until Y", "avoid X before reaching Y", and a
   // later permission to go to X ("if you reached Y you may go to X").
+  // "until the end of the mission", "until the rest of the day": no bound at all.
+  auto open_ended = [&](std::size_t c) {
+    for (const mention& m : mentions) {
+      if (m.first >= out.clauses[c].first && m.first < out.clauses[c].last) return false;
+    }
+    for (std::size_t i = out.clauses[c].first; i < out.clauses[c].last; ++i) {
+      if (r.is(i, "end") || r.is(i, "rest") || r.is(i, "finish") || r.is(i, "forever")) return true;
+    }
+    return false;
+  };
   for (role_label& lab : out.roles) {
     if (lab.role != role::avoid && lab.role != role::stay) continue;
     const std::size_t c = lab.clause;
-    if (c + 1 < out.clauses.size() &&
+    if (c + 1 < out.clauses.size() && !open_ended(c + 1) &&
         (out.clauses[c + 1].link == link::until ||
          (out.clauses[c + 1].link == link::before && lab.role == role::avoid))) {
       lab.scope = scope::until;

@@ -570,6 +570,15 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
           } else if ((r->coordinated && goals.size() > first_goal && r->role == role::destination &&
                       goals.back().kind == role::destination && !c.ordered_and && !cl.ordered) ||
                      (unordered && !goals.empty() && r->role != role::source) ||
+                     (r->additional && !goals.empty() && !r->coordinated) ||
+                     // ("avoid X until A, and avoid Y until B": two bounds, two goals)
+                     (cl.link == nlp::link::until && ci >= 1 && !goals.empty() &&
+                      goals.back().clause + 1 < ci &&
+                      l.clauses[ci - 1].link == nlp::link::conj &&
+                      std::any_of(l.roles.begin(), l.roles.end(), [&](const nlp::role_label& o) {
+                        return o.clause == ci - 1 &&
+                               (o.role == role::avoid || o.role == role::stay);
+                      })) ||
                      (r->sometime && !goals.empty() && goals.back().sometime &&
                       (goals.back().clause == ci || cl.link == nlp::link::conj ||
                        (cl.link == nlp::link::then && cl.cue.empty())))) {

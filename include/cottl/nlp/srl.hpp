@@ -84,6 +84,8 @@ struct role_label {
   bool eventual = false;
   /// "eventually X", "at some point X": a goal of its own, in no order with another such goal.
   bool sometime = false;
+  /// "and also visit X", "X too": one more goal, in no order with those before.
+  bool additional = false;
   double score = 1.0;       ///< the grounder's match score
 };
 
