@@ -91,7 +91,9 @@ candidates token_candidates(const lexicon& lex, const token& t, std::string& key
       }
     }
   }
-  const bool alpha = w.size() >= 5 && std::all_of(w.begin(), w.end(), [](char ch) {
+  // (the written form counts when the lemma of a misspelt word is shorter: "livng" -> "liv")
+  const std::string& longer = t.norm.size() > w.size() ? t.norm : w;
+  const bool alpha = longer.size() >= 5 && std::all_of(longer.begin(), longer.end(), [](char ch) {
                        return ch >= 'a' && ch <= 'z';
                      });
   if (!alpha || detail::function_word(w) || protected_words().contains(w) ||
@@ -329,7 +331,10 @@ grounding grounder::ground(std::string_view instruction) const {
         if (!context_holds(e, tokens, cand, i)) continue;
         // A lone word in the plural names things, not the place ("moving containers" in a
         // port whose place is "container terminal").
-        if (e.derived && tokens[i].norm != tokens[i].lemma && tokens[i].norm.ends_with('s')) {
+        // ... and an inflected one a verb: "dad is cooking" with a place "cooking area".
+        const std::string& written = tokens[i].norm;
+        if (e.derived && written != tokens[i].lemma &&
+            (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"))) {
           continue;
         }
         if (e.derived) score *= 0.9;

@@ -5,6 +5,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "cottl/base/text.hpp"
 #include "lexicon_internal.hpp"
 
 namespace cottl::nlp::detail {
@@ -210,7 +211,28 @@ result<phrase_pattern> compile_phrase(std::string_view phrase) {
       current.push_back(std::move(alternatives));
       continue;
     }
-    for (auto& key : word_keys(chunk)) current.push_back(slot_words{std::move(key)});
+    auto keys = word_keys(chunk);
+    // The written form is a key too when its lemma differs ("living" of "living room", whose
+    // lemma is "live"), so that a slip in it ("livng") is still near a key.
+    std::string surface;
+    for (const char c : chunk) surface += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    const bool alpha = !surface.empty() && std::all_of(surface.begin(), surface.end(),
+                                                       [](char c) { return c >= 'a' && c <= 'z'; });
+    // ("living_room" is two words, each with its written form)
+    std::vector<std::string> parts;
+    if (keys.size() == 1) {
+      if (alpha) parts.push_back(surface);
+    } else {
+      for (std::string_view part : split(surface, '_')) parts.emplace_back(part);
+    }
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      slot_words slot{keys[k]};
+      if (parts.size() == keys.size() && parts[k] != keys[k] && !parts[k].empty() &&
+          std::all_of(parts[k].begin(), parts[k].end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
+        slot.push_back(parts[k]);
+      }
+      current.push_back(std::move(slot));
+    }
   }
   if (current.empty()) {
     return fail(errc::invalid_input,

@@ -336,6 +336,8 @@ void resolve_pronouns(grounding& g) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
+    // "don't move from there", "never go away from there"
+    if (w == "there" && prev == "from") return true;
     // "keep off it", "stay away from it", "avoid it": the place just named.
     if (w == "it" && (prev == "off" || (prev == "from" && i >= 2 && g.tokens[i - 2].norm == "away") ||
                       detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::avoid)) {
@@ -436,6 +438,19 @@ labelling role_labeller::label(std::string_view instruction) const {
       for (std::size_t k = i; k <= j; ++k) aside[k] = true;
     }
   }
+  // "A or, failing that, B", "A or, otherwise, B", "A or alternatively B"
+  for (std::size_t i = 1; i < n; ++i) {
+    const bool after_or = r.is(i - 1, "or") || (r.is(i - 1, ",") && i >= 2 && r.is(i - 2, "or"));
+    if (!after_or) continue;
+    if (r.is(i, "failing") && r.is(i + 1, "that")) {
+      std::size_t j = i + 2;
+      if (r.is(j, ",")) aside[j] = true;
+      aside[i] = aside[i + 1] = true;
+    } else if (r.is(i, "otherwise") || r.is(i, "alternatively") || r.is(i, "else")) {
+      aside[i] = true;
+      if (r.is(i + 1, ",")) aside[i + 1] = true;
+    }
+  }
 
   // 1. Clauses: sentence punctuation, connectives, "and"/"or" before a verb, and a bare verb
   // right after a mention ("go to the red room go into the blue room").
@@ -490,6 +505,20 @@ labelling role_labeller::label(std::string_view instruction) const {
         continue;
       }
       if (w == ",") {
+        // "under no circumstances, go …", "whatever you do, never …": the adverbial belongs to
+        // the command after the comma.
+        bool adverbial = false;
+        for (std::size_t k = current.first; k < i; ++k) {
+          if ((r.is(k, "circumstances") && r.is(k - 1, "no")) ||
+              (r.is(k, "whatever") && r.is(k + 1, "you") && r.is(k + 2, "do"))) {
+            adverbial = true;
+          }
+          if (r.mention(k) >= 0 || r.verb(k).kind != verb_kind::none) {
+            adverbial = false;
+            break;
+          }
+        }
+        if (adverbial) continue;
         // A list comma ("X, Y and Z", "X, the Y or the Z") keeps the clause; a comma before
         // the subject of a new clause ("…, radiology must not be entered") does not.
         std::size_t after = i + 1;
@@ -505,12 +534,32 @@ labelling role_labeller::label(std::string_view instruction) const {
         }
         if ((r.mention(after) >= 0 && !subject) || aside[std::min(i + 1, n - 1)] ||
             ((r.is(i + 1, "and") || r.is(i + 1, "or")) &&
-             (r.mention(i + 2) >= 0 || aside[std::min(i + 2, n - 1)]))) {
+             (r.mention(i + 2) >= 0 || aside[std::min(i + 2, n - 1)] ||
+              ((r.is(i + 2, "the") || r.is(i + 2, "a")) && r.mention(i + 3) >= 0 &&
+               r.mention(i - 1) >= 0)))) {
           continue;
         }
         close(i, link::then, "");
         current.first = i + 1;
         continue;
+      }
+      // "Always, after being at X, go to Y": after each X.
+      if (w == "after") {
+        auto only_always = [&](std::size_t from, std::size_t to) {
+          if (from >= to || !r.is(from, "always")) return false;
+          for (std::size_t k = from; k < to; ++k) {
+            if (!(r.is(k, "always") || r.is(k, ",") || r.is(k, "and"))) return false;
+          }
+          return true;
+        };
+        const bool said_before = current.first == i && !out.clauses.empty() &&
+                                 only_always(out.clauses.back().first, out.clauses.back().last);
+        if (only_always(current.first, i) || said_before) {
+          current.first = i;
+          current.link = link::whenever;
+          current.cue = "always after";
+          continue;
+        }
       }
       // "after that", "after this", "after which", "after doing so": then.
       if (w == "after" && (r.is(i + 1, "that") || r.is(i + 1, "this") || r.is(i + 1, "which") ||
@@ -542,6 +591,11 @@ labelling role_labeller::label(std::string_view instruction) const {
         continue;
       }
       // "every time", "each time", "any time": whenever.
+      if ((w == "every" || w == "each") && r.is(i + 1, "single") && r.is(i + 2, "time")) {
+        close(i, link::whenever, std::string(w) + " single time");
+        i += 2;
+        continue;
+      }
       if ((w == "every" || w == "each" || w == "any") && r.is(i + 1, "time") &&
           r.mention(i + 2) < 0 && i + 2 < n && !detail::is_punctuation(r.word(i + 2))) {
         close(i, link::whenever, std::string(w) + " time");
@@ -691,13 +745,20 @@ labelling role_labeller::label(std::string_view instruction) const {
       const std::string_view w = r.word(i);
       // ("can you take a look at X", "could you go to X": a request, not a permission)
       bool polite = false;
-      for (std::size_t k = cl.first; k < cl.last; ++k) {
+      for (std::size_t k = 0; k < n; ++k) {
         polite = polite || r.is(k, "wonder") || r.is(k, "possibly") || r.is(k, "kindly") ||
-                 r.is(k, "please");
+                 r.is(k, "please") || r.is(k, "grateful") || r.is(k, "obliged") ||
+                 r.is(k, "appreciate") || r.is(k, "mind");
       }
       const bool request = (w == "can" || w == "could" || w == "would") &&
                            (r.is(i + 1, "you") || (r.is(i - 1, "you") && polite));
-      if (detail::is_permission_word(w) && !request && !r.is(i + 1, "not") && !r.is(i + 1, "t") &&
+      // ("ok", "fine" grant something only as "it's ok to …", "is fine if …"; "go there ok"
+      // is a filler)
+      const bool filler = (w == "ok" || w == "okay" || w == "fine") &&
+                          !(r.is(i + 1, "to") || r.is(i + 1, "if") || r.is(i - 1, "is") ||
+                            r.is(i - 1, "s") || r.is(i - 1, "be"));
+      if (detail::is_permission_word(w) && !request && !filler && !r.is(i + 1, "not") &&
+          !r.is(i + 1, "t") &&
           !(i > 0 && (r.negator(i - 1) || r.is(i - 1, "t"))) &&
           r.mention(i) < 0) {
         cl.permission = true;
@@ -706,6 +767,13 @@ labelling role_labeller::label(std::string_view instruction) const {
       // opening clause "first" only restates the order; "by first visiting X" is a waypoint.)
       if (w == "first" && r.mention(i) < 0 && !neg && c > 0 && !r.is(i - 1, "by") &&
           !r.is(i - 1, "at")) {
+        cl.first_marked = true;
+      }
+      // "and before all that, go to X", "before anything else": this clause comes first.
+      if (w == "before" && (r.is(i + 1, "all") || r.is(i + 1, "anything") ||
+                            r.is(i + 1, "everything") || r.is(i + 1, "that")) &&
+          (r.is(i + 2, "that") || r.is(i + 2, "else") || r.is(i + 2, "this") ||
+           r.is(i + 2, ",") || r.is(i + 1, "everything"))) {
         cl.first_marked = true;
       }
       // "in any order", "whichever order", "the order does not matter", "in no particular
@@ -755,6 +823,16 @@ labelling role_labeller::label(std::string_view instruction) const {
       while (r.is(j, "the") || r.is(j, "a")) ++j;
       if (named_before(j, cl.first)) stays_put[c] = true;
       if (stays_put[c]) cl.permission = true;
+    }
+  }
+  // "and before all that, go to X": the mark goes to the command after the comma.
+  for (std::size_t c = 0; c + 1 < out.clauses.size(); ++c) {
+    const bool names = std::any_of(mentions.begin(), mentions.end(), [&](const mention& m) {
+      return m.first >= out.clauses[c].first && m.first < out.clauses[c].last;
+    });
+    if (!names && out.clauses[c].first_marked) {
+      out.clauses[c].first_marked = false;
+      out.clauses[c + 1].first_marked = true;
     }
   }
   // ", in exactly that order" after the list it orders.
@@ -819,6 +897,8 @@ labelling role_labeller::label(std::string_view instruction) const {
       const std::string_view w = r.word(i);
       const std::string_view nx = r.word(i + 1);
       if (detail::is_repeat_word(w) || (w == "over" && r.is(i + 1, "and")) ||
+          // "again and again", "time and again" (a lone "again" is once more)
+          (w == "again" && (r.is(i + 1, "and") || r.is(i - 1, "and"))) ||
           // ("keep going", "keep moving on": carrying on, not a repetition)
           (w == "keep" && !is_staying_word(nx) && !carrying_on(i + 1) &&
            (r.verb(i + 1).kind != verb_kind::none || (nx.size() > 4 && nx.ends_with("ing")))) ||
@@ -900,6 +980,11 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
     }
     if (coordinated && r.is(window, "then")) coordinated = false;
+    // "the bathroom, and the garage last": the last one comes after the others.
+    if (coordinated && (r.is(m.last, "last") || (r.is(m.last, "at") && r.is(m.last + 1, "the") &&
+                                                  r.is(m.last + 2, "end")))) {
+      coordinated = false;
+    }
     if (coordinated) {
       lab.role = prev->role;
       lab.scope = prev->scope;
@@ -1005,7 +1090,9 @@ labelling role_labeller::label(std::string_view instruction) const {
         if (after.always) lab.scope = scope::always;
       } else if (where_clause && (after.avoid || after.neg)) {
         lab.role = role::avoid;
-      } else if (q.neg && (depart || q.away)) {
+      } else if (q.neg && (depart || q.away ||
+                           (q.source && !q.source_closed && q.last_verb == verb_kind::motion))) {
+        // ("don't move from there", "never go away from X": stay)
         lab.role = role::stay;
       } else if (depart) {
         lab.role = left_alone ? role::avoid : role::source;
@@ -1035,7 +1122,8 @@ labelling role_labeller::label(std::string_view instruction) const {
       lab.sometime = q.sometime;
       // "and make sure you also visit X", "visit X too", "X as well": one more goal, in no
       // order with the others.
-      if (c > 0 && (cl.link == link::conj || cl.sentence)) {
+      if (c > 0 && (cl.link == link::conj || cl.sentence ||
+                    (cl.link == link::then && cl.cue.empty()))) {
         for (std::size_t i = cl.first; i < cl.last; ++i) {
           if (r.is(i, "also") || r.is(i, "too") || (r.is(i, "as") && r.is(i + 1, "well"))) {
             lab.additional = true;

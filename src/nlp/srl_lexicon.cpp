@@ -43,7 +43,7 @@ const std::unordered_map<std::string_view, verb_entry>& verbs() {
     add(verb_kind::perceive, "see-30.1", {"see", "sense", "detect", "spot", "notice", "watch",
                                           "observe", "identify"});
     add(verb_kind::avoid, "avoid-52", {"avoid", "skip", "bypass", "evade", "dodge", "shun",
-                                       "ignore", "omit", "exclude", "circumvent"});
+                                       "ignore", "omit", "exclude", "circumvent", "refrain"});
     add(verb_kind::maintain, "exist-47.1", {"stay", "remain", "wait", "keep", "linger", "stick",
                                             "dwell", "reside", "loiter", "settle", "park"});
     add(verb_kind::depart, "leave-51.2", {"leave", "exit", "depart", "quit", "abandon"});
@@ -125,7 +125,7 @@ bool is_always_adverb(std::string_view w) {
 
 bool is_repeat_word(std::string_view w) {
   static const set s = {"repeatedly", "forever", "continually", "infinitely", "indefinitely",
-                        "periodically", "regularly", "patrol", "patrolling", "again",
+                        "periodically", "regularly", "patrol", "patrolling",
                         "endlessly", "perpetually", "ceaselessly", "nonstop", "cyclically",
                         "incessantly", "eternally"};
   if (in(s, w)) return true;

@@ -182,6 +182,15 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     out.push_back(make_word(instruction, split, end, "not"));
     return;
   }
+  // Text-message spellings of the words that carry structure: "can u go", "u r in X".
+  if (norm == "u" || norm == "ya") {
+    out.push_back(make_word(instruction, begin, end, "you"));
+    return;
+  }
+  if (norm == "r" && !out.empty() && out.back().norm == "you") {
+    out.push_back(make_word(instruction, begin, end, "are"));
+    return;
+  }
   // "one st floor", "3 rd floor": an ordinal suffix written apart joins its number.
   if ((norm == "st" || norm == "nd" || norm == "rd" || norm == "th") && !out.empty() &&
       !out.back().punct && !out.back().norm.empty() &&

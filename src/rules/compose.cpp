@@ -77,7 +77,15 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
     // "do A after B", and "do A once B" at the end: B comes first.
     const bool trailing_once = cl.link == nlp::link::once && c + 1 == l.clauses.size();
     if ((cl.link == nlp::link::after || trailing_once) && c > 0) {
-      const std::size_t pc = pos(c), pp = pos(c - 1);
+      // (the clause it follows is the last one before it that names something: "go to A, but
+      // only after B" has an empty "but only" between them)
+      std::size_t before = c - 1;
+      auto names = [&l](std::size_t k) {
+        return std::any_of(l.roles.begin(), l.roles.end(),
+                           [k](const nlp::role_label& r) { return r.clause == k; });
+      };
+      while (before > 0 && !names(before) && l.clauses[before].link == nlp::link::but) --before;
+      const std::size_t pc = pos(c), pp = pos(before);
       if (pc > pp) {
         order.erase(order.begin() + static_cast<long>(pc));
         order.insert(order.begin() + static_cast<long>(pp), c);
@@ -522,6 +530,14 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     }
     std::string subgoal_text;
     const std::size_t first_goal = goals.size();
+    // "Either go to A or go to B": the clause is an alternative to the goal before it.
+    bool alternative_clause = cl.link == nlp::link::disj && !goals.empty();
+    // "go to A, but don't go there before you've been to B": B's order is the bound's.
+    const bool bound_goal =
+        (cl.link == nlp::link::before || cl.link == nlp::link::until) && ci >= 1 &&
+        std::any_of(l.roles.begin(), l.roles.end(), [&](const nlp::role_label& o) {
+          return o.clause == ci - 1 && o.role == role::avoid && o.scope == nlp::scope::until;
+        });
     // "..., and do not enter X until you have reached A" where A is already a goal: the
     // "until" names that goal again, it adds none.
     if (cl.link == nlp::link::until && !in_clause.empty() &&
@@ -564,13 +580,18 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
           const bool alternative =
               r->disjoined || (c.path_and_either && r->coordinated && r->role == role::path &&
                                goals.size() > first_goal && goals.back().kind == role::path);
-          if (alternative && goals.size() > first_goal) {
+          if (alternative_clause) {
+            alternative_clause = false;
+            goals.back().f = formula::disj(goals.back().f, a);
+            goals.back().text += " or " + r->text;
+          } else if (alternative && goals.size() > first_goal) {
             goals.back().f = formula::disj(goals.back().f, a);
             goals.back().text += " or " + r->text;
           } else if ((r->coordinated && goals.size() > first_goal && r->role == role::destination &&
                       goals.back().kind == role::destination && !c.ordered_and && !cl.ordered) ||
                      (unordered && !goals.empty() && r->role != role::source) ||
                      (r->additional && !goals.empty() && !r->coordinated) ||
+                     (bound_goal && !goals.empty() && goals.size() == first_goal) ||
                      // ("avoid X until A, and avoid Y until B": two bounds, two goals)
                      (cl.link == nlp::link::until && ci >= 1 && !goals.empty() &&
                       goals.back().clause + 1 < ci &&
