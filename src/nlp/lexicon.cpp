@@ -227,7 +227,9 @@ result<phrase_pattern> compile_phrase(std::string_view phrase) {
     }
     for (std::size_t k = 0; k < keys.size(); ++k) {
       slot_words slot{keys[k]};
+      // (only for verb forms: "rooms" and "one" read as "room" and "1" anyway)
       if (parts.size() == keys.size() && parts[k] != keys[k] && !parts[k].empty() &&
+          (parts[k].ends_with("ing") || parts[k].ends_with("ed")) &&
           std::all_of(parts[k].begin(), parts[k].end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
         slot.push_back(parts[k]);
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <unordered_map>
 
 #include "cottl/base/text.hpp"
 #include "english.hpp"
@@ -728,11 +729,23 @@ labelling role_labeller::label(std::string_view instruction) const {
   if (out.clauses.empty()) out.clauses.push_back(clause{.first = 0, .last = n, .link = link::none, .cue = {}});
 
   auto clause_of = [&](std::size_t tok) {
-    for (std::size_t c = 0; c < out.clauses.size(); ++c) {
-      if (tok >= out.clauses[c].first && tok < out.clauses[c].last) return c;
-    }
-    return out.clauses.size() - 1;
+    // clauses are in token order: the last one that starts at or before the token
+    const auto it = std::upper_bound(out.clauses.begin(), out.clauses.end(), tok,
+                                     [](std::size_t t, const clause& c) { return t < c.first; });
+    if (it == out.clauses.begin()) return std::size_t{0};
+    const std::size_t c = static_cast<std::size_t>(it - out.clauses.begin()) - 1;
+    return tok < out.clauses[c].last ? c : out.clauses.size() - 1;
   };
+  // Which clauses name something.
+  std::vector<bool> names_in(out.clauses.size(), false);
+  for (const mention& m : mentions) names_in[clause_of(m.first)] = true;
+  // Polite words anywhere ("I wonder if you could …", "I'd be grateful if you would …").
+  bool polite = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    polite = polite || r.is(k, "wonder") || r.is(k, "possibly") || r.is(k, "kindly") ||
+             r.is(k, "please") || r.is(k, "grateful") || r.is(k, "obliged") ||
+             r.is(k, "appreciate") || r.is(k, "mind");
+  }
 
   // Clause properties: permission and a trailing "first".
   for (std::size_t c = 0; c < out.clauses.size(); ++c) {
@@ -744,12 +757,6 @@ labelling role_labeller::label(std::string_view instruction) const {
     for (std::size_t i = cl.first; i < cl.last; ++i) {
       const std::string_view w = r.word(i);
       // ("can you take a look at X", "could you go to X": a request, not a permission)
-      bool polite = false;
-      for (std::size_t k = 0; k < n; ++k) {
-        polite = polite || r.is(k, "wonder") || r.is(k, "possibly") || r.is(k, "kindly") ||
-                 r.is(k, "please") || r.is(k, "grateful") || r.is(k, "obliged") ||
-                 r.is(k, "appreciate") || r.is(k, "mind");
-      }
       const bool request = (w == "can" || w == "could" || w == "would") &&
                            (r.is(i + 1, "you") || (r.is(i - 1, "you") && polite));
       // ("ok", "fine" grant something only as "it's ok to …", "is fine if …"; "go there ok"
@@ -827,9 +834,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   }
   // "and before all that, go to X": the mark goes to the command after the comma.
   for (std::size_t c = 0; c + 1 < out.clauses.size(); ++c) {
-    const bool names = std::any_of(mentions.begin(), mentions.end(), [&](const mention& m) {
-      return m.first >= out.clauses[c].first && m.first < out.clauses[c].last;
-    });
+    const bool names = names_in[c];
     if (!names && out.clauses[c].first_marked) {
       out.clauses[c].first_marked = false;
       out.clauses[c + 1].first_marked = true;
@@ -837,9 +842,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   }
   // ", in exactly that order" after the list it orders.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
-    const bool names = std::any_of(mentions.begin(), mentions.end(), [&](const mention& m) {
-      return m.first >= out.clauses[c].first && m.first < out.clauses[c].last;
-    });
+    const bool names = names_in[c];
     if (!names && out.clauses[c].ordered) out.clauses[c - 1].ordered = true;
   }
   // "stay there or continue to X" and "... or stay in X" after a permission: options only.
@@ -922,9 +925,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   // ", repeat forever", "and keep doing that forever": a clause that names nothing repeats the
   // one before it.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
-    const bool names = std::any_of(mentions.begin(), mentions.end(), [&](const mention& m) {
-      return m.first >= out.clauses[c].first && m.first < out.clauses[c].last;
-    });
+    const bool names = names_in[c];
     if (!names && repeat_clause[c]) repeat_clause[c - 1] = true;
   }
   for (std::size_t k = 0; k < mentions.size(); ++k) {
@@ -1172,10 +1173,12 @@ labelling role_labeller::label(std::string_view instruction) const {
         if (first_word) lab.scope = scope::until;
         if (way && lab.role == role::avoid) lab.route = true;
       }
-      for (std::size_t p = 0; p < out.predicates.size(); ++p) {
-        if (out.predicates[p].token >= cl.first && out.predicates[p].token < m.first) {
-          lab.predicate = static_cast<int>(p);
-        }
+      // the last predicate of the clause before the mention (predicates are in token order)
+      const auto after_it = std::lower_bound(
+          out.predicates.begin(), out.predicates.end(), m.first,
+          [](const predicate& pr, std::size_t t) { return pr.token < t; });
+      if (after_it != out.predicates.begin() && std::prev(after_it)->token >= cl.first) {
+        lab.predicate = static_cast<int>(std::prev(after_it) - out.predicates.begin());
       }
     }
     lab.repeated = repeat_clause[c];
@@ -1276,14 +1279,20 @@ labelling role_labeller::label(std::string_view instruction) const {
   // later permission to go to X ("if you reached Y you may go to X").
   // "until the end of the mission", "until the rest of the day": no bound at all.
   auto open_ended = [&](std::size_t c) {
-    for (const mention& m : mentions) {
-      if (m.first >= out.clauses[c].first && m.first < out.clauses[c].last) return false;
-    }
+    if (names_in[c]) return false;
     for (std::size_t i = out.clauses[c].first; i < out.clauses[c].last; ++i) {
       if (r.is(i, "end") || r.is(i, "rest") || r.is(i, "finish") || r.is(i, "forever")) return true;
     }
     return false;
   };
+  // the last clause that permits going to each place
+  std::unordered_map<std::string, std::size_t> last_permitted;
+  for (const role_label& other : out.roles) {
+    if (out.clauses[other.clause].permission && other.role != role::avoid) {
+      std::size_t& at = last_permitted[other.proposition];
+      at = std::max(at, other.clause);
+    }
+  }
   for (role_label& lab : out.roles) {
     if (lab.role != role::avoid && lab.role != role::stay) continue;
     const std::size_t c = lab.clause;
@@ -1293,11 +1302,9 @@ labelling role_labeller::label(std::string_view instruction) const {
       lab.scope = scope::until;
     }
     if (lab.role != role::avoid) continue;
-    for (const role_label& other : out.roles) {
-      if (other.clause > c && out.clauses[other.clause].permission &&
-          other.proposition == lab.proposition && other.role != role::avoid) {
-        lab.scope = scope::until;
-      }
+    if (const auto it = last_permitted.find(lab.proposition);
+        it != last_permitted.end() && it->second > c) {
+      lab.scope = scope::until;
     }
   }
 
