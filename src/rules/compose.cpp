@@ -781,8 +781,11 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     return p;
   }
 
-  // Step 4: compose, from the last goal back to the first.
-  formula rest;
+  // Step 4: compose, from the last goal back to the first. Goals in any order with each other
+  // form a group, and what follows the group follows every one of them ("A, B and C, and D
+  // last": F(a & F d) & F(b & F d) & F(c & F d)).
+  formula rest;  // the task from goal k + 1 on
+  formula tail;  // what follows the group goal k belongs to
   for (std::size_t k = goals.size(); k-- > 0;) {
     const goal& gl = goals[k];
     std::vector<formula> body{gl.persist ? formula::always(gl.f) : gl.f};
@@ -790,7 +793,8 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
       for (const std::string& n : at_goal) body.push_back(formula::neg(formula::ap(n)));
     }
     const bool next_unordered = k + 1 < goals.size() && goals[k + 1].with_previous;
-    if (rest.valid() && !next_unordered) body.push_back(rest);
+    if (!next_unordered) tail = rest;
+    if (tail.valid()) body.push_back(tail);
     const formula b = formula::conj(body);
     std::vector<formula> guards;
     for (const constraint& a : avoids) {

@@ -1,6 +1,6 @@
-// Runs the rules translator over each dev file and fails if the accuracy (LTL equivalence with
-// the gold formula) drops below a floor set from the measured figure. A regression guard, not
-// the target. COTTL_RULES_DUMP=1 prints every miss.
+// Runs the rules translator over each dev file, and over the hand-written sets of new domains,
+// and fails if the accuracy (LTL equivalence with the gold formula) drops below a floor set from
+// the measured figure. A regression guard, not the target. COTTL_RULES_DUMP=1 prints every miss.
 
 #include <gtest/gtest.h>
 
@@ -23,16 +23,17 @@ struct figure {
   std::size_t total = 0, correct = 0, gold_bad = 0, no_answer = 0;
 };
 
-figure measure(const std::string& name) {
+figure measure(const std::string& domain, const std::filesystem::path& file,
+               const std::string& name) {
   figure f;
-  auto d = nlp::load_domain(name);
+  auto d = nlp::load_domain(domain);
   EXPECT_TRUE(d.has_value()) << (d ? "" : d.error().what());
   if (!d) return f;
   auto t = rules_translator::make(*d);
   EXPECT_TRUE(t.has_value()) << (t ? "" : t.error().what());
   if (!t) return f;
   const bool dump = std::getenv("COTTL_RULES_DUMP") != nullptr;
-  std::ifstream in(std::filesystem::path(COTTL_DATASETS_DIR) / (name + ".txt"));
+  std::ifstream in(file);
   std::string line;
   const ltl::parse_options options = d->parse_options();
   while (std::getline(in, line)) {
@@ -74,14 +75,35 @@ figure measure(const std::string& name) {
 void check_floor(const std::string& name, double floor) {
   const std::filesystem::path file = std::filesystem::path(COTTL_DATASETS_DIR) / (name + ".txt");
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "datasets not found at " << COTTL_DATASETS_DIR;
-  const figure f = measure(name);
+  const figure f = measure(name, file, name);
   ASSERT_GT(f.total, 0u);
   EXPECT_GE(static_cast<double>(f.correct) / static_cast<double>(f.total), floor) << name;
 }
 
-TEST(dev_accuracy, drone_plan) { check_floor("drone_plan", 0.92); }
+// The hand-written sets of new domains in tests/rules/ (each a domain file the translator is
+// given alone, and instructions with their formulas; see the README in each folder).
+void check_hand_written(const std::string& set, double floor) {
+  const std::filesystem::path dir = std::filesystem::path(COTTL_SOURCE_DIR) / "tests" / "rules";
+  const std::filesystem::path domain = dir / (set + ".toml");
+  const std::filesystem::path file = dir / (set + ".txt");
+  ASSERT_TRUE(std::filesystem::exists(domain)) << domain;
+  ASSERT_TRUE(std::filesystem::exists(file)) << file;
+  const figure f = measure(domain.string(), file, set);
+  ASSERT_GT(f.total, 100u);
+  EXPECT_EQ(f.gold_bad, 0u) << set;
+  EXPECT_GE(static_cast<double>(f.correct) / static_cast<double>(f.total), floor) << set;
+}
+
+TEST(dev_accuracy, drone_plan) { check_floor("drone_plan", 0.94); }
 TEST(dev_accuracy, clean_up) { check_floor("clean_up", 0.97); }
 TEST(dev_accuracy, pick_and_place) { check_floor("pick_and_place", 0.95); }
+
+TEST(new_domains, warehouse) { check_hand_written("unseen/warehouse", 0.95); }
+TEST(new_domains, campus) { check_hand_written("unseen/campus", 0.95); }
+TEST(new_domains, farm) { check_hand_written("heldout/farm", 0.95); }
+TEST(new_domains, hospital) { check_hand_written("heldout2/hospital", 0.95); }
+TEST(new_domains, harbour) { check_hand_written("heldout3/harbour", 0.95); }
+TEST(new_domains, home) { check_hand_written("heldout4/home", 0.95); }
 
 }  // namespace
 }  // namespace cottl::rules

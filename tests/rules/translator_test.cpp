@@ -130,6 +130,60 @@ const expectation cases[] = {
   {"pick_and_place", "sort every non yellow block into the bin", "G & U S ! Y F Y"},
   {"pick_and_place", "grab the yellow , the blue and the green blocks and put them in the bin", "G & U S ! R F R"},
   {"pick_and_place", "scan the table and bin each block you find", "G & U S ! A F A"},
+  // a user's own world (city_blocks): responses (whenever / every time / after each)
+  {"city_blocks", "whenever you drive past the gas station, head to the diner afterwards", "G(\"Gas Station\" -> F \"Joe's Diner\")"},
+  {"city_blocks", "each time you reach elm street go to the theatre later", "G(\"Elm St\" -> F \"Fox Theatre\")"},
+  {"city_blocks", "after every stop at the diner, return to xavier hall eventually", "G(\"Joe's Diner\" -> F \"Xavier Hall\")"},
+  {"city_blocks", "every single time you pass the pump, visit the hall at some point after", "G(\"Gas Station\" -> F \"Xavier Hall\")"},
+  {"city_blocks", "if you are ever at the theater you must go to elm street afterwards", "G(\"Fox Theatre\" -> F \"Elm St\")"},
+  {"city_blocks", "keep returning to the diner, and whenever you pass elm street go to the pump afterwards", "G F \"Joe's Diner\" & G(\"Elm St\" -> F \"Gas Station\")"},
+  // a user's own world (city_blocks): reach and stay (F G)
+  {"city_blocks", "go to the diner and stay there", "F G \"Joe's Diner\""},
+  {"city_blocks", "drive to xavier hall and never leave it", "F G \"Xavier Hall\""},
+  {"city_blocks", "head to the theatre, then to the diner, and remain there for good", "F(\"Fox Theatre\" & F G \"Joe's Diner\")"},
+  {"city_blocks", "eventually settle at the gas station", "F G \"Gas Station\""},
+  {"city_blocks", "get to elm street and hover there forever", "F G \"Elm St\""},
+  {"city_blocks", "always be at the diner", "G \"Joe's Diner\""},
+  // a user's own world (city_blocks): patrols
+  {"city_blocks", "go back and forth between the diner and the theatre", "G F \"Joe's Diner\" & G F \"Fox Theatre\""},
+  {"city_blocks", "never stop coming back to xavier hall", "G F \"Xavier Hall\""},
+  {"city_blocks", "loop the pump, the diner and elm street, repeat forever", "G F \"Gas Station\" & G F \"Joe's Diner\" & G F \"Elm St\""},
+  {"city_blocks", "cycle between the hall and the theatre without ever stopping", "G F \"Xavier Hall\" & G F \"Fox Theatre\""},
+  // a user's own world (city_blocks): choices
+  {"city_blocks", "either drive to the diner or drive to the theatre", "F(\"Joe's Diner\" | \"Fox Theatre\")"},
+  {"city_blocks", "get to the diner or to the hall", "F(\"Joe's Diner\" | \"Xavier Hall\")"},
+  {"city_blocks", "visit the pump, the diner or the hall, any one of them", "F(\"Gas Station\" | \"Joe's Diner\" | \"Xavier Hall\")"},
+  {"city_blocks", "go to the diner or, if you prefer, to the theatre", "F(\"Joe's Diner\" | \"Fox Theatre\")"},
+  {"city_blocks", "at least one of the diner and the hall must be visited", "F(\"Joe's Diner\" | \"Xavier Hall\")"},
+  // a user's own world (city_blocks): no order, or an order stated
+  {"city_blocks", "visit the diner, the theatre and elm street in any order", "F \"Joe's Diner\" & F \"Fox Theatre\" & F \"Elm St\""},
+  {"city_blocks", "go to the hall and the pump, the order does not matter", "F \"Xavier Hall\" & F \"Gas Station\""},
+  {"city_blocks", "at some point drive to the diner, and at some point drive to the hall", "F \"Joe's Diner\" & F \"Xavier Hall\""},
+  {"city_blocks", "go to the diner, the theatre and the hall in that order", "F(\"Joe's Diner\" & F(\"Fox Theatre\" & F \"Xavier Hall\"))"},
+  {"city_blocks", "go to the theatre, and make sure you also visit the pump", "F \"Fox Theatre\" & F \"Gas Station\""},
+  // a user's own world (city_blocks): constraints said of a place, and bounds
+  {"city_blocks", "the theatre is off limits today, just get to the diner", "F \"Joe's Diner\" & G !\"Fox Theatre\""},
+  {"city_blocks", "the pump must not be entered until you have been to elm street", "!\"Gas Station\" U \"Elm St\""},
+  {"city_blocks", "xavier hall is where you must remain", "G \"Xavier Hall\""},
+  {"city_blocks", "until you have seen the diner, keep away from the hall", "!\"Xavier Hall\" U \"Joe's Diner\""},
+  {"city_blocks", "drive to the diner, but until you reach the diner stay away from the pump", "F \"Joe's Diner\" & (!\"Gas Station\" U \"Joe's Diner\")"},
+  {"city_blocks", "first go to the theatre, then the diner, and do not enter the hall until you have reached the theatre", "F(\"Fox Theatre\" & F \"Joe's Diner\") & (!\"Xavier Hall\" U \"Fox Theatre\")"},
+  {"city_blocks", "stay out of the hall until you've been to both the diner and the pump", "(!\"Xavier Hall\" U \"Joe's Diner\") & (!\"Xavier Hall\" U \"Gas Station\")"},
+  {"city_blocks", "go to the diner, but don't go there before you've been to the theatre", "F \"Joe's Diner\" & (!\"Joe's Diner\" U \"Fox Theatre\")"},
+  {"city_blocks", "only once you have been to the diner are you allowed into the hall", "!\"Xavier Hall\" U \"Joe's Diner\""},
+  // a user's own world (city_blocks): requests, fillers, slips
+  {"city_blocks", "could you please drive over to the theatre", "F \"Fox Theatre\""},
+  {"city_blocks", "i wonder if you could possibly stop by the diner for me", "F \"Joe's Diner\""},
+  {"city_blocks", "um ok so go to the theatre real quick ok", "F \"Fox Theatre\""},
+  {"city_blocks", "can u go to the hall and the pump", "F \"Xavier Hall\" & F \"Gas Station\""},
+  {"city_blocks", "befor going to the diner stop by elm street", "F(\"Elm St\" & F \"Joe's Diner\")"},
+  // a user's own world (city_blocks): waypoints and order words
+  {"city_blocks", "go to the theatre, but on the way stop at the pump", "F(\"Gas Station\" & F \"Fox Theatre\")"},
+  {"city_blocks", "drive to the hall through elm street and then the pump", "F(\"Elm St\" & F(\"Gas Station\" & F \"Xavier Hall\"))"},
+  {"city_blocks", "go to the diner, but only after you have been to the pump, and before all that, go to the theatre", "F(\"Fox Theatre\" & F(\"Gas Station\" & F \"Joe's Diner\"))"},
+  {"city_blocks", "under no circumstances, drive into the theatre. go to the hall", "F \"Xavier Hall\" & G !\"Fox Theatre\""},
+  {"city_blocks", "drive to the diner and don't go near the pump at any point", "F \"Joe's Diner\" & G !\"Gas Station\""},
+  {"city_blocks", "go to the diner, the theatre and the hall, and the pump last", "F(\"Joe's Diner\" & F \"Gas Station\") & F(\"Fox Theatre\" & F \"Gas Station\") & F(\"Xavier Hall\" & F \"Gas Station\")"},
 };
 // clang-format on
 
