@@ -32,7 +32,8 @@ checker automata_checker(std::size_t max_states, std::chrono::milliseconds time)
 }
 
 void score(result_row& row, const nlp::translation& answer, ltl::formula gold,
-           const checker& check, ltl::notation style) {
+           const checker& check, ltl::notation style,
+           const std::vector<std::string>& propositions) {
   if (!answer.value) {
     row.verdict = verdict_no_answer;
     row.failure = answer.failure ? answer.failure->what() : "the backend gave no formula";
@@ -40,7 +41,8 @@ void score(result_row& row, const nlp::translation& answer, ltl::formula gold,
   }
   // Printed from the formula (not the backend's text), so that equal answers read the same
   // whether they came from the backend or from the lifted cache.
-  row.prediction = ltl::print(answer.value, style);
+  row.prediction = propositions.empty() ? ltl::print(answer.value, style)
+                                        : ltl::print(answer.value, style, propositions);
   if (answer.value == gold) {
     row.verdict = verdict_correct;
     return;
@@ -239,7 +241,7 @@ result<run_stats> run_evaluation(const dataset& data, const nlp::translator& t,
         row.completion_tokens = answer->tokens.completion_tokens;
       }
       row.reasoning = answer->reasoning;
-      score(row, *answer, j.item->gold, check, options.style);
+      score(row, *answer, j.item->gold, check, options.style, options.propositions);
 
       std::optional<cache_hit> seed;
       if (claimed && answer->value) {

@@ -297,7 +297,14 @@ std::string print(formula f, notation style) { return render(f, style, nullptr);
 
 std::string print(formula f, notation style, const std::vector<std::string>& propositions) {
   if (propositions.empty() || style == notation::latex) return render(f, style, nullptr);
-  std::string out = render(f, style, &propositions);
+  // Only names that are one word are written bare ("R", "red_room"); "Joe's Diner" keeps its
+  // quotes, which Spot and a reader need.
+  std::vector<std::string> words;
+  for (const std::string& n : propositions) {
+    if (identifier(n)) words.push_back(n);
+  }
+  if (words.empty()) return render(f, style, nullptr);
+  std::string out = render(f, style, &words);
   // Bare known names are only safe when they read back as printed; otherwise quote as usual.
   const parse_options options{
       .notation = style == notation::prefix ? syntax::prefix : syntax::infix,

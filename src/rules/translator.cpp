@@ -99,21 +99,9 @@ nlp::translation rules_translator::compose(const nlp::labelling& l) const {
     const ltl::formula f = p.value;
     // The checks: printable in the domain's syntax and read back to the same formula, only
     // known propositions, satisfiable, and not a tautology.
-    std::string text = ltl::print(f, domain_.style);
     // The domain's own propositions need no quotes in its syntax (its parser knows them):
     // write `F & R F C` as the domain does, not `F & "R" F C`, when that reads back the same.
-    if (text.find('"') != std::string::npos) {
-      std::string bare = text;
-      for (const std::string& n : domain_.proposition_names()) {
-        const std::string quoted = '"' + n + '"';
-        for (std::size_t at = bare.find(quoted); at != std::string::npos;
-             at = bare.find(quoted, at)) {
-          bare.replace(at, quoted.size(), n);
-        }
-      }
-      auto reread = ltl::parse_formula(bare, domain_.parse_options());
-      if (reread && *reread == f) text = std::move(bare);
-    }
+    std::string text = ltl::print(f, domain_.style, domain_.proposition_names());
     std::vector<std::string> problems;
     auto back = ltl::parse_formula(text, domain_.parse_options());
     if (!back || *back != f) problems.push_back("does not read back in the domain's syntax");

@@ -47,7 +47,7 @@ TEST(CmdParse, PrintsInEveryStyle) {
   EXPECT_EQ(cottl_parse("--syntax prefix --aps B,C,R,Y,X,Z 'F & R F X'").out, "F(R & FX)\n");
   EXPECT_EQ(cottl_parse("--syntax prefix 'F & B F C'").out, "F(B & FC)\n");
   EXPECT_EQ(cottl_parse("--aps \"Fox Theatre,Joe's Diner\" \"Fox Theatre U Joe's Diner\"").out,
-            "Fox Theatre U Joe's Diner\n");
+            "\"Fox Theatre\" U \"Joe's Diner\"\n");
   EXPECT_EQ(cottl_parse("--to utf8 'G(a -> F b)'").out, "\u25A1(a \u2192 \u25C7b)\n");
   EXPECT_EQ(cottl_parse("'a U'").status, 2);
   EXPECT_EQ(cottl_parse("'a U'", true).out, "cottl parse: error: column 3: operator 'U' is missing its operand\n");

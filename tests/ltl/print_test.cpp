@@ -92,8 +92,9 @@ TEST(Print, KnownNamesStayBare) {
   EXPECT_EQ(print(f, notation::spot, rooms), "F(R & FX)");
   EXPECT_EQ(print(f, notation::spot), "F(\"R\" & F\"X\")");
   const std::vector<std::string> city = {"Fox Theatre", "Joe's Diner"};
+  // Names of several words keep their quotes (Spot and a reader need them).
   EXPECT_EQ(print(F::until(F::ap("Fox Theatre"), F::ap("Joe's Diner")), notation::spot, city),
-            "Fox Theatre U Joe's Diner");
+            "\"Fox Theatre\" U \"Joe's Diner\"");
   // A bare name that would be misread falls back to quoting.
   const std::vector<std::string> clash = {"a", "a & b"};
   const F g = F::conj(F::ap("a & b"), F::ap("c"));

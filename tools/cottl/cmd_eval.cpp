@@ -236,6 +236,7 @@ int run_eval(int argc, char** argv) {
   options.backend_key = config["backend"] + "|" + config["backend_settings"] + "|" +
                         config["domain_hash"];
   options.style = d->style;
+  options.propositions = d->proposition_names();
   options.stop = &g_stop;
   if (!quiet) options.on_progress = [&bar](const eval::progress& p) { bar.update(p); };
   std::signal(SIGINT, on_interrupt);

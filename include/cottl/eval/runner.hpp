@@ -47,6 +47,8 @@ struct run_options {
   /// are never served for another.
   std::string backend_key;
   ltl::notation style = ltl::notation::spot;  ///< how predictions are stored
+  /// The domain's propositions, written unquoted in stored predictions (`F & R F X`).
+  std::vector<std::string> propositions;
   /// Called from the writer after each committed row (keep it cheap).
   std::function<void(const progress&)> on_progress;
   /// When it becomes true, workers take no new instruction; finished ones are still written.
@@ -71,6 +73,7 @@ struct run_stats {
 /// Scores one answer against gold (exposed for tests and `cottl compare`): fills verdict,
 /// error_kind, failure and prediction of `row`.
 void score(result_row& row, const nlp::translation& answer, ltl::formula gold,
-           const checker& check, ltl::notation style);
+           const checker& check, ltl::notation style,
+           const std::vector<std::string>& propositions = {});
 
 }  // namespace cottl::eval

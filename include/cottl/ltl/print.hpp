@@ -23,6 +23,7 @@ enum class notation : std::uint8_t {
 
 /// `print`, writing the given known proposition names unquoted (as the datasets do: `F & R F X`
 /// with R and X propositions), for reading back with the same `parse_options::propositions`.
+/// Names of several words ("Joe's Diner") keep their quotes.
 /// When a bare name would be misread (checked by parsing the output), falls back to `print(f,
 /// style)`. Costs one extra parse.
 [[nodiscard]] std::string print(formula f, notation style,
