@@ -35,8 +35,10 @@ void check(std::string_view text, const parse_options& options) {
   for (const notation n : {notation::spot, notation::prefix, notation::spaced, notation::utf8}) {
     parse_options back;
     back.notation = n == notation::prefix ? syntax::prefix : syntax::infix;
-    back.max_depth = 4 * r.value.depth() + 8;
     const std::string printed = print(r.value, n);
+    // An n-ary & prints in prefix as n - 1 nested binary operators, so the nesting of the
+    // printed text is bounded by its length, not by the formula's depth.
+    back.max_depth = printed.size() + 8;
     const parse_result again = parse(printed, back);
     if (!again || again.value != r.value) broken("print/parse round trip", text);
   }

@@ -194,10 +194,10 @@ bool is_connective(std::string_view w, link& l) {
 
 // Words skipped when looking for the verb that starts a coordinated clause ("and always avoid").
 bool is_clause_prefix(std::string_view w) {
-  static const std::array<std::string_view, 23> words = {
+  static const std::array<std::string_view, 27> words = {
       "always", "never", "then", "also", "do", "not", "don", "t", "please", "first", "finally",
       "you", "must", "should", "will", "can", "may", "could", "now", "just", "next", "still",
-      "ever"};
+      "ever", "it", "we", "robot", "drone"};
   return std::find(words.begin(), words.end(), w) != words.end();
 }
 
@@ -333,10 +333,24 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
 // "remain here", "stay put", "never leave it" (where one already is).
 void resolve_pronouns(grounding& g) {
   auto& ms = g.mentions;
-  auto refers = [&g](std::size_t i) {
+  auto refers = [&g, &ms](std::size_t i) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
+    // "X is due for an inspection, make your way there", "... go there": with one place named
+    // before, "there" is that place (not "to get there", the goal of a purpose clause).
+    if (w == "there" && i >= 2 && g.tokens[i - 2].norm != "to" &&
+        !(prev == "way" && i >= 3 && g.tokens[i - 3].norm == "on") &&  // "on your way there"
+        (prev == "way" || detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion)) {
+      std::string only;
+      bool one = true;
+      for (const mention& m : ms) {
+        if (m.last > i) break;
+        if (only.empty()) only = m.proposition;
+        one = one && m.proposition == only;
+      }
+      if (one && !only.empty()) return true;
+    }
     // "don't move from there", "never go away from there"
     if (w == "there" && prev == "from") return true;
     // "keep off it", "stay away from it", "avoid it": the place just named.
@@ -510,7 +524,7 @@ labelling role_labeller::label(std::string_view instruction) const {
         // the command after the comma.
         bool adverbial = false;
         for (std::size_t k = current.first; k < i; ++k) {
-          if ((r.is(k, "circumstances") && r.is(k - 1, "no")) ||
+          if ((r.is(k, "circumstances") && (r.is(k - 1, "no") || r.is(k - 1, "any"))) ||
               (r.is(k, "whatever") && r.is(k + 1, "you") && r.is(k + 2, "do"))) {
             adverbial = true;
           }
@@ -520,6 +534,8 @@ labelling role_labeller::label(std::string_view instruction) const {
           }
         }
         if (adverbial) continue;
+        // "the robot is not, under any circumstances, to enter X": the negation goes on.
+        if (i > current.first && r.negator(i - 1) && r.mention(i - 1) < 0) continue;
         // A list comma ("X, Y and Z", "X, the Y or the Z") keeps the clause; a comma before
         // the subject of a new clause ("…, radiology must not be entered") does not.
         std::size_t after = i + 1;
@@ -710,7 +726,9 @@ labelling role_labeller::label(std::string_view instruction) const {
         // "whenever you are at X you must (later) go to Y": so does the main clause of a
         // condition.
         // "only once you have been to X are you allowed into Y": an inverted main clause.
-        if (conditional_clause && r.mention(i - 1) >= 0 && r.is(i + 1, "you") &&
+        if ((conditional_clause || current.link == link::after) && r.mention(i - 1) >= 0 &&
+            (r.is(i + 1, "you") || r.is(i + 1, "it") || r.is(i + 1, "we") ||
+             (r.is(i + 1, "the") && (r.is(i + 2, "robot") || r.is(i + 2, "drone")))) &&
             (w == "are" || w == "can" || w == "may" || w == "will" || w == "do" || w == "should")) {
           close(i, link::then, "");
           continue;
@@ -840,6 +858,31 @@ labelling role_labeller::label(std::string_view instruction) const {
       out.clauses[c + 1].first_marked = true;
     }
   }
+  // "When X, go to Y, and this applies every time": the condition holds each time.
+  for (std::size_t c = 1; c < out.clauses.size(); ++c) {
+    if (names_in[c]) continue;
+    bool every_time = false;
+    for (std::size_t i = out.clauses[c].first; i + 1 < out.clauses[c].last + 1; ++i) {
+      if ((r.is(i, "every") || r.is(i, "each")) && r.is(i + 1, "time")) every_time = true;
+    }
+    if (!every_time) continue;
+    for (std::size_t k = 0; k < c; ++k) {
+      const link lk = out.clauses[k].link;
+      if (lk == link::once || lk == link::condition) {
+        out.clauses[k].link = link::whenever;
+        break;
+      }
+    }
+  }
+  // "Inspect X, but only after Y", "Only after Y may you enter X": X must wait for Y.
+  for (std::size_t c = 0; c < out.clauses.size(); ++c) {
+    const clause& cl = out.clauses[c];
+    if (cl.link != link::after && cl.link != link::once) continue;
+    const bool only_before = (cl.first > 0 && r.is(cl.first - 1, "only")) ||
+                             (c > 0 && !names_in[c - 1] && out.clauses[c - 1].last > 0 &&
+                              r.is(out.clauses[c - 1].last - 1, "only"));
+    if (only_before) out.clauses[c].only = true;
+  }
   // ", in exactly that order" after the list it orders.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
     const bool names = names_in[c];
@@ -928,6 +971,15 @@ labelling role_labeller::label(std::string_view instruction) const {
     const bool names = names_in[c];
     if (!names && repeat_clause[c]) repeat_clause[c - 1] = true;
   }
+  // A clause without a verb after one that avoids ("stay out of A, and out of B"): the verb
+  // is understood.
+  auto elided_avoid = [&](std::size_t c) {
+    if (c == 0) return false;
+    for (const predicate& pr : out.predicates) {
+      if (pr.clause == c) return false;
+    }
+    return read_cues(r, out.clauses[c - 1].first, out.clauses[c - 1].last).avoid;
+  };
   for (std::size_t k = 0; k < mentions.size(); ++k) {
     const mention& m = mentions[k];
     const std::size_t c = clause_of(m.first);
@@ -1028,6 +1080,21 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       // A subject described, not a place to go: "the bees are agitated today", "the hives
       // got angry" (unless what is said forbids it, below).
+      // What is said of a subject follows the whole list it ends: "X and Y are off limits".
+      const std::size_t said_at = [&] {
+        std::size_t j = m.last;
+        for (;;) {
+          std::size_t k = j;
+          while (r.is(k, "and") || r.is(k, "or") || r.is(k, ",") || r.is(k, "the") ||
+                 r.is(k, "a") || r.is(k, "both") || r.is(k, "either")) {
+            ++k;
+          }
+          if (k == j || r.mention(k) < 0) return j;
+          j = mentions[static_cast<std::size_t>(r.mention(k))].last;
+        }
+      }();
+      const mention said_of{.proposition = m.proposition, .first = m.first, .last = said_at,
+                            .text = m.text, .score = m.score, .phrase = m.phrase};
       bool described = false;
       if ((r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "was") ||
            r.is(m.last, "were") || r.is(m.last, "got") || r.is(m.last, "seem") ||
@@ -1044,17 +1111,17 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       // "X is off limits", "X is closed today", "X are forbidden": X is avoided.
       // "X is never to be used", "X must not be entered", "X should never be visited".
-      if ((r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "must") ||
-           r.is(m.last, "should") || r.is(m.last, "may") || r.is(m.last, "can") ||
-           r.is(m.last, "cannot")) &&
+      const std::size_t sl = said_of.last;
+      if ((r.is(sl, "is") || r.is(sl, "are") || r.is(sl, "must") || r.is(sl, "should") ||
+           r.is(sl, "may") || r.is(sl, "can") || r.is(sl, "cannot")) &&
           q.last_verb == verb_kind::none && !q.destination_prep) {
-        const std::size_t a = m.last + 1;
-        if (r.is(m.last, "cannot") || r.is(a, "never") || (r.is(a, "not") && !r.is(a + 1, "only")) ||
+        const std::size_t a = sl + 1;
+        if (r.is(sl, "cannot") || r.is(a, "never") || (r.is(a, "not") && !r.is(a + 1, "only")) ||
             r.is(a, "t")) {
           inner_neg = true;
         }
         // "X must be avoided", "X is to be avoided", "X has to be skipped"
-        for (std::size_t k = m.last + 1; k < m.last + 5 && k < cl.last; ++k) {
+        for (std::size_t k = sl + 1; k < sl + 5 && k < cl.last; ++k) {
           if (r.verb(k).kind == verb_kind::avoid && r.is(k - 1, "be")) inner_neg = true;
         }
       }
@@ -1064,8 +1131,8 @@ labelling role_labeller::label(std::string_view instruction) const {
           q.last_verb == verb_kind::none) {
         where_clause = true;
       }
-      if (r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "will")) {
-        for (std::size_t i = m.last + 1; i < m.last + 5 && i < cl.last; ++i) {
+      if (r.is(sl, "is") || r.is(sl, "are") || r.is(sl, "will")) {
+        for (std::size_t i = sl + 1; i < sl + 5 && i < cl.last; ++i) {
           const std::string_view a = r.word(i);
           if (is_forbidding_word(a) || (a == "off" && r.is(i + 1, "limits")) ||
               (a == "out" && r.is(i + 1, "of") && r.is(i + 2, "bounds")) ||
@@ -1095,6 +1162,9 @@ labelling role_labeller::label(std::string_view instruction) const {
                            (q.source && !q.source_closed && q.last_verb == verb_kind::motion))) {
         // ("don't move from there", "never go away from X": stay)
         lab.role = role::stay;
+      } else if (depart && !q.avoid && whole.last_verb == verb_kind::none &&
+                 (whole.avoid || elided_avoid(c))) {
+        lab.role = role::avoid;  // "stay out of A at all times, and out of B until …"
       } else if (depart) {
         lab.role = left_alone ? role::avoid : role::source;
       } else if (q.avoid) {
@@ -1121,6 +1191,16 @@ labelling role_labeller::label(std::string_view instruction) const {
       if (lab.role == role::avoid) lab.route = q.route || whole.route;
       lab.only = q.only_path;
       lab.sometime = q.sometime;
+      // "go by the loadout on the way", "stop at X along the way": a waypoint.
+      if (lab.role == role::destination) {
+        for (std::size_t i = m.last; i + 2 < cl.last + 1 && i < m.last + 4; ++i) {
+          if ((r.is(i, "on") || r.is(i, "along")) && (r.is(i + 1, "the") || r.is(i + 1, "your")) &&
+              r.is(i + 2, "way") && !r.is(i + 3, "to")) {
+            lab.role = role::path;
+          }
+          if (r.is(i, "en") && r.is(i + 1, "route")) lab.role = role::path;
+        }
+      }
       // "and make sure you also visit X", "visit X too", "X as well": one more goal, in no
       // order with the others.
       if (c > 0 && (cl.link == link::conj || cl.sentence ||
@@ -1281,7 +1361,10 @@ labelling role_labeller::label(std::string_view instruction) const {
   auto open_ended = [&](std::size_t c) {
     if (names_in[c]) return false;
     for (std::size_t i = out.clauses[c].first; i < out.clauses[c].last; ++i) {
-      if (r.is(i, "end") || r.is(i, "rest") || r.is(i, "finish") || r.is(i, "forever")) return true;
+      if (r.is(i, "end") || r.is(i, "rest") || r.is(i, "finish") || r.is(i, "forever") ||
+          r.is(i, "notice")) {
+        return true;
+      }
     }
     return false;
   };

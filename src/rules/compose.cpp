@@ -495,6 +495,7 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
   const bool unordered = std::any_of(l.clauses.begin(), l.clauses.end(),
                                      [](const nlp::clause& k) { return k.unordered; });
   std::map<std::size_t, int> restated;  // an "until" clause -> the goal it names again
+  std::vector<std::string> restricted;  // permitted only after a condition ("only after")
   for (std::size_t ci : order) {
     const nlp::clause& cl = l.clauses[ci];
     std::vector<const nlp::role_label*> in_clause;
@@ -502,8 +503,13 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
       if (r.clause == ci) in_clause.push_back(&r);
     }
     if (cl.permission) {
+      // ("Only after A may you enter X": X waits for A even when X is also asked for)
+      const bool restrictive = ci > 0 && l.clauses[ci - 1].only;
       for (const nlp::role_label* r : in_clause) {
-        if (r->role == role::destination || r->role == role::path) permitted.push_back(r->proposition);
+        if (r->role == role::destination || r->role == role::path) {
+          permitted.push_back(r->proposition);
+          if (restrictive) restricted.push_back(r->proposition);
+        }
       }
       continue;
     }
@@ -587,8 +593,9 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
           } else if (alternative && goals.size() > first_goal) {
             goals.back().f = formula::disj(goals.back().f, a);
             goals.back().text += " or " + r->text;
-          } else if ((r->coordinated && goals.size() > first_goal && r->role == role::destination &&
-                      goals.back().kind == role::destination && !c.ordered_and && !cl.ordered) ||
+          } else if ((r->coordinated && goals.size() > first_goal &&
+                      (r->role == role::destination || r->role == role::theme) &&
+                      goals.back().kind == r->role && !c.ordered_and && !cl.ordered) ||
                      (unordered && !goals.empty() && r->role != role::source) ||
                      (r->additional && !goals.empty() && !r->coordinated) ||
                      (bound_goal && !goals.empty() && goals.size() == first_goal) ||
@@ -637,8 +644,26 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     });
     const bool avoided = std::any_of(avoids.begin(), avoids.end(),
                                      [&](const constraint& a) { return a.name == x; });
-    if (!is_goal && !avoided && !goals.empty()) {
+    const bool only = std::find(restricted.begin(), restricted.end(), x) != restricted.end();
+    if ((!is_goal || only) && !avoided && !goals.empty()) {
       avoids.push_back({x, x, nlp::scope::until, false, false, 0, -1, 0});
+    }
+  }
+  // "Inspect X, but only after Y": X is not reached before Y, ! x U y, besides the order.
+  std::vector<formula> waits;
+  for (std::size_t ci = 0; ci < l.clauses.size(); ++ci) {
+    if (!l.clauses[ci].only || l.clauses[ci].link != nlp::link::after || ci == 0) continue;
+    formula after_goal;
+    for (const goal& gl : goals) {
+      if (gl.clause == ci) after_goal = after_goal.valid() ? formula::disj(after_goal, gl.f) : gl.f;
+    }
+    if (!after_goal.valid()) continue;
+    for (const goal& gl : goals) {
+      if (gl.clause >= ci || l.clauses[gl.clause].permission) continue;
+      waits.push_back(formula::until(formula::neg(gl.f), after_goal));
+      p.steps.push_back({.kind = "relation",
+                         .text = gl.text + " only after " + ltl::to_string(after_goal),
+                         .formula = spot(waits.back())});
     }
   }
 
@@ -675,6 +700,12 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     if (bounded || reading == avoid_reading::until) {
       int t = goal_in_clause_after(a.clause);
       const bool named = t >= 0;
+      // "Get to A without passing X on the way, and afterwards go to B": the route is A's.
+      if (t < 0 && a.route && a.scope != nlp::scope::until) {
+        for (std::size_t i = 0; i < goals.size(); ++i) {
+          if (goals[i].clause == a.clause) t = static_cast<int>(i);
+        }
+      }
       if (t < 0) t = static_cast<int>(goals.size()) - 1;
       // A goal named by "until" that is not the first step, is visited repeatedly, or is one
       // of several in any order ("until you've been to both A and B"): the avoidance ends at
@@ -816,6 +847,7 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     rest = (rest.valid() && next_unordered) ? formula::conj(step, rest) : step;
   }
   std::vector<formula> parts = globals;
+  parts.insert(parts.end(), waits.begin(), waits.end());
   if (rest.valid()) parts.push_back(rest);
   if (parts.empty()) {
     p.failure = error{errc::not_found, "the instruction states no goal and no constraint", "rules"};

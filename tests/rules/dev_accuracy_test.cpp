@@ -104,6 +104,7 @@ TEST(new_domains, farm) { check_hand_written("heldout/farm", 0.95); }
 TEST(new_domains, hospital) { check_hand_written("heldout2/hospital", 0.95); }
 TEST(new_domains, harbour) { check_hand_written("heldout3/harbour", 0.95); }
 TEST(new_domains, home) { check_hand_written("heldout4/home", 0.95); }
+TEST(new_domains, mine) { check_hand_written("heldout5/mine", 0.95); }
 
 }  // namespace
 }  // namespace cottl::rules

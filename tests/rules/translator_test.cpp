@@ -180,7 +180,7 @@ const expectation cases[] = {
   // a user's own world (city_blocks): waypoints and order words
   {"city_blocks", "go to the theatre, but on the way stop at the pump", "F(\"Gas Station\" & F \"Fox Theatre\")"},
   {"city_blocks", "drive to the hall through elm street and then the pump", "F(\"Elm St\" & F(\"Gas Station\" & F \"Xavier Hall\"))"},
-  {"city_blocks", "go to the diner, but only after you have been to the pump, and before all that, go to the theatre", "F(\"Fox Theatre\" & F(\"Gas Station\" & F \"Joe's Diner\"))"},
+  {"city_blocks", "go to the diner, but only after you have been to the pump, and before all that, go to the theatre", "F(\"Fox Theatre\" & F(\"Gas Station\" & F \"Joe's Diner\")) & (!\"Joe's Diner\" U \"Gas Station\")"},
   {"city_blocks", "under no circumstances, drive into the theatre. go to the hall", "F \"Xavier Hall\" & G !\"Fox Theatre\""},
   {"city_blocks", "drive to the diner and don't go near the pump at any point", "F \"Joe's Diner\" & G !\"Gas Station\""},
   {"city_blocks", "go to the diner, the theatre and the hall, and the pump last", "F(\"Joe's Diner\" & F \"Gas Station\") & F(\"Fox Theatre\" & F \"Gas Station\") & F(\"Xavier Hall\" & F \"Gas Station\")"},

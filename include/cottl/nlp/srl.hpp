@@ -100,6 +100,7 @@ struct clause {
   bool ordered = false;  ///< "A, B and C in that order": coordinated goals are visited in turn
   bool unordered = false;  ///< "in any order", "the order does not matter": no order at all
   bool sentence = false;   ///< starts a new sentence
+  bool only = false;       ///< "only after Y": what it conditions must wait for Y
 };
 
 /// The semantic roles of one instruction.
