@@ -30,6 +30,15 @@ printf '\n> %s\n' "pick up every block except the green ones and drop them in th
 "$cottl" translate --domain pick_and_place --explain \
   "pick up every block except the green ones and drop them in the bin" || true
 
+say "Translate in a world of your own: a domain file is all it needs (data/domains/city_blocks.toml)"
+for instruction in \
+  "whenever you pass the gas station, head to the diner afterwards" \
+  "drive to xavier hall and stay there, but never go near the theatre" \
+  "go back and forth between elm street and the diner"; do
+  printf '\n> %s\n' "$instruction"
+  "$cottl" translate --domain city_blocks "$instruction" || true
+done
+
 say "Check: are two ways of writing a task the same? (exit 1 = no, with a distinguishing word)"
 "$cottl" equiv "F (red_room & F blue_room)" "F red_room & F blue_room" || true
 "$cottl" equiv "!green_room U landmark_3" "(!green_room U landmark_3) & F landmark_3" || true
