@@ -686,6 +686,20 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
   };
   std::vector<formula> globals;
   std::vector<std::string> at_goal;
+  // A place both asked for and avoided for good ("go to the yellow room through blue or red
+  // but not yellow"): the words contradict each other; the goal is kept, the avoidance is
+  // dropped, and the confidence says so.
+  std::erase_if(avoids, [&](const constraint& a) {
+    if (a.scope == nlp::scope::until) return false;
+    const bool asked = std::any_of(goals.begin(), goals.end(),
+                                   [&](const goal& gl) { return gl.f == formula::ap(a.name); });
+    if (!asked) return false;
+    p.steps.push_back({.kind = "relation",
+                       .text = a.text + " is both a goal and avoided; the avoidance is dropped",
+                       .formula = ""});
+    p.confidence *= 0.4;
+    return true;
+  });
   for (constraint& a : avoids) {
     const bool bounded = a.scope == nlp::scope::until;
     // An avoided route is avoided on the way, unless the words say "never" / "always".
