@@ -602,7 +602,16 @@ labelling role_labeller::label(std::string_view instruction) const {
         ++i;
         continue;
       }
-      // "... must be followed by a visit to Y": then Y.
+      // "... must be followed by a visit to Y": then Y; "a visit to X always has to be followed
+      // by a visit to Y": each visit to X is (a response).
+      if (w == "followed" && (r.is(i + 1, "by") || r.is(i + 2, "by"))) {
+        bool always = false;
+        for (std::size_t k = current.first; k < i; ++k) always = always || r.is(k, "always");
+        if (always && current.link != link::whenever && current.link != link::condition) {
+          current.link = link::whenever;
+          current.cue = "always followed";
+        }
+      }
       if (w == "followed" && current.link == link::whenever) {
         close(i, link::then, "followed");
         continue;
