@@ -58,12 +58,6 @@ bool has_frame(const nlp::labelling& l, std::initializer_list<std::string_view> 
 
 std::string spot(formula f) { return ltl::to_string(f); }
 
-std::string join_names(const std::vector<std::string>& v, std::string_view sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? std::string(sep) : "") + v[i];
-  return s;
-}
-
 // The clause order: text order, then "after" clauses moved before the clause they follow,
 // an opening "before" clause moved after the next one, and a "... first" clause to the front.
 std::vector<std::size_t> clause_order(const nlp::labelling& l) {
