@@ -69,6 +69,10 @@ const std::unordered_set<std::string_view>& function_words() {
       "point", "time", "times", "moment", "day", "today", "place", "spot", "part", "area",
       "zone", "location", "position", "lot", "order", "sequence", "route", "path", "trip",
       "visit", "thing", "things", "bit", "rest", "kind",
+      // the one addressed, and what it is asked to do there: "hi robot", "check the toilets"
+      // (a word of "robot charger" or "check in hall" that names no place alone)
+      "robot", "drone", "bot", "unit", "vehicle", "check", "inspect", "monitor", "clean",
+      "help", "report", "service",
   };
   return words;
 }
@@ -259,6 +263,7 @@ lexicon::lexicon(const domain& d) {
   // Plain (context-free) phrases per proposition, to find the distinctive words.
   std::vector<std::set<std::string>> plain_words(d.propositions.size());
   std::vector<std::set<std::string>> single_words(d.propositions.size());
+  std::vector<std::vector<std::vector<slot_words>>> plain_phrases(d.propositions.size());
   auto add = [&](std::uint32_t prop, const phrase_pattern& p, std::string phrase, bool derived) {
     entry e;
     e.proposition = prop;
@@ -305,6 +310,35 @@ lexicon::lexicon(const domain& d) {
         }
       }
       add(pi, *compiled, text, false);
+      if (compiled->context.empty()) plain_phrases[pi].push_back(compiled->body);
+    }
+  }
+  // The words two phrases of one proposition begin with name it too ("check in" of "check in
+  // hall" and "check in counter"), unless another proposition has a phrase beginning so.
+  for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
+    const auto& ps = plain_phrases[pi];
+    for (std::size_t a = 0; a < ps.size(); ++a) {
+      for (std::size_t b = a + 1; b < ps.size(); ++b) {
+        std::size_t common = 0;
+        while (common < ps[a].size() && common < ps[b].size() && ps[a][common] == ps[b][common]) {
+          ++common;
+        }
+        if (common < 2 || common == ps[a].size() || common == ps[b].size()) continue;
+        const std::vector<slot_words> head(ps[a].begin(), ps[a].begin() + static_cast<long>(common));
+        bool shared = false;
+        for (std::uint32_t qi = 0; qi < plain_phrases.size() && !shared; ++qi) {
+          if (qi == pi) continue;
+          for (const auto& q : plain_phrases[qi]) {
+            if (q.size() >= common && std::equal(head.begin(), head.end(), q.begin())) shared = true;
+          }
+        }
+        if (shared) continue;
+        phrase_pattern derived;
+        derived.body = head;
+        std::string text;
+        for (const auto& slot : head) text += (text.empty() ? "" : " ") + slot.front();
+        add(pi, derived, text, true);
+      }
     }
   }
   for (const auto& prop : d.propositions) {

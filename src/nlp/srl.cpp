@@ -251,7 +251,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                 next == "track")) {
       // "keep an eye on X", "keep watch over X": watching, not staying
     } else if (v.kind == verb_kind::maintain &&
-               !(std::string_view(v.lemma) == "keep" && !is_staying_word(next) &&
+               !(std::string_view(v.lemma) == "keep" && !is_staying_word(next) && next != "being" &&
                  (r.verb(i + 1).kind != verb_kind::none ||
                   (next.size() > 4 && next.ends_with("ing")))) &&
                !(i > 0 && (r.is(i - 1, "is") || r.is(i - 1, "are") || r.is(i - 1, "was")))) {
@@ -354,7 +354,9 @@ void resolve_pronouns(grounding& g) {
     // "don't move from there", "never go away from there"
     if (w == "there" && prev == "from") return true;
     // "keep off it", "stay away from it", "avoid it": the place just named.
-    if (w == "it" && (prev == "off" || (prev == "from" && i >= 2 && g.tokens[i - 2].norm == "away") ||
+    if ((w == "it" || w == "them") &&
+        (prev == "off" || (prev == "from" && i >= 2 && g.tokens[i - 2].norm == "away") ||
+         (prev == "of" && i >= 2 && g.tokens[i - 2].norm == "out") ||
                       detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::avoid)) {
       return true;
     }
@@ -385,6 +387,11 @@ void resolve_pronouns(grounding& g) {
       return w == "there" || w == "here" || w == "put";
     }
     if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
+    // "park yourself there", "settle itself here"
+    if ((w == "there" || w == "here") && i >= 2 && (prev == "yourself" || prev == "itself") &&
+        is_staying_word(g.tokens[i - 2].norm)) {
+      return true;
+    }
     // "hover over it", "stay in it", "wait at it"
     if ((w == "it" || w == "there") && i >= 2 && is_staying_word(g.tokens[i - 2].norm) &&
         (prev == "over" || prev == "at" || prev == "in" || prev == "on" || prev == "above" ||
@@ -578,6 +585,12 @@ labelling role_labeller::label(std::string_view instruction) const {
           continue;
         }
       }
+      // "Go to A, after go to B": "after" before a bare verb is "afterwards".
+      if (w == "after" && r.verb(i + 1).kind != verb_kind::none &&
+          detail::base_form(r.word(i + 1)) == r.word(i + 1) && r.mention(i + 1) < 0) {
+        close(i, link::then, "after");
+        continue;
+      }
       // "after that", "after this", "after which", "after doing so": then.
       if (w == "after" && (r.is(i + 1, "that") || r.is(i + 1, "this") || r.is(i + 1, "which") ||
                            r.is(i + 1, "it") || (r.is(i + 1, "doing") && r.is(i + 2, "so")))) {
@@ -622,8 +635,8 @@ labelling role_labeller::label(std::string_view instruction) const {
         i += 2;
         continue;
       }
-      if ((w == "every" || w == "each" || w == "any") && r.is(i + 1, "time") &&
-          r.mention(i + 2) < 0 && i + 2 < n && !detail::is_punctuation(r.word(i + 2))) {
+      if ((w == "every" || w == "each" || w == "any") && r.is(i + 1, "time") && i + 2 < n &&
+          !detail::is_punctuation(r.word(i + 2))) {
         close(i, link::whenever, std::string(w) + " time");
         ++i;
         continue;
@@ -700,7 +713,8 @@ labelling role_labeller::label(std::string_view instruction) const {
         const bool base = v.kind != verb_kind::none && detail::base_form(w) == w;
         const bool conditional_clause = current.link == link::whenever ||
                                         current.link == link::condition ||
-                                        current.link == link::once;
+                                        current.link == link::once ||
+                                        (current.link == link::before && current.first == 0);
         // "once you are there head to Y", "when that is done go to Y"
         const bool after_np =
             r.mention(i - 1) >= 0 || detail::is_object_noun(r.word(i - 1)) ||
@@ -804,10 +818,11 @@ labelling role_labeller::label(std::string_view instruction) const {
         cl.first_marked = true;
       }
       // "and before all that, go to X", "before anything else": this clause comes first.
-      if (w == "before" && (r.is(i + 1, "all") || r.is(i + 1, "anything") ||
-                            r.is(i + 1, "everything") || r.is(i + 1, "that")) &&
-          (r.is(i + 2, "that") || r.is(i + 2, "else") || r.is(i + 2, "this") ||
-           r.is(i + 2, ",") || r.is(i + 1, "everything"))) {
+      if (w == "before" && ((r.is(i + 1, "all") && (r.is(i + 2, "that") || r.is(i + 2, "this"))) ||
+                            (r.is(i + 1, "anything") && r.is(i + 2, "else")) ||
+                            r.is(i + 1, "everything") ||
+                            ((r.is(i + 1, "that") || r.is(i + 1, "this")) &&
+                             r.mention(i + 2) < 0))) {
         cl.first_marked = true;
       }
       // "in any order", "whichever order", "the order does not matter", "in no particular
@@ -822,6 +837,11 @@ labelling role_labeller::label(std::string_view instruction) const {
         cl.unordered = true;
       }
       if (w == "matter" && (r.is(i + 1, "which") || r.is(i + 2, "which"))) cl.unordered = true;
+      // "Sequence: A, B, C", "Route: A, B", "Order: …"
+      if ((w == "sequence" || w == "route" || w == "order" || w == "itinerary") &&
+          r.is(i + 1, ":")) {
+        cl.ordered = true;
+      }
       // "in that order", "in this order", "in order", "one after the other", "sequentially".
       // ("in that order", "in exactly this order", "in the order given", "in order")
       if (((w == "order" || w == "sequence") &&
@@ -895,7 +915,12 @@ labelling role_labeller::label(std::string_view instruction) const {
   // ", in exactly that order" after the list it orders.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
     const bool names = names_in[c];
-    if (!names && out.clauses[c].ordered) out.clauses[c - 1].ordered = true;
+    if (names || !out.clauses[c].ordered) continue;
+    // back to the start of the sentence: "A, B and finally C, in that order"
+    for (std::size_t k = c; k-- > 0;) {
+      out.clauses[k].ordered = true;
+      if (out.clauses[k].sentence || k == 0) break;
+    }
   }
   // "stay there or continue to X" and "... or stay in X" after a permission: options only.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
@@ -955,9 +980,12 @@ labelling role_labeller::label(std::string_view instruction) const {
           // "again and again", "time and again" (a lone "again" is once more)
           (w == "again" && (r.is(i + 1, "and") || r.is(i - 1, "and"))) ||
           // ("keep going", "keep moving on": carrying on, not a repetition)
-          (w == "keep" && !is_staying_word(nx) && !carrying_on(i + 1) &&
+          (w == "keep" && !is_staying_word(nx) && nx != "being" && !carrying_on(i + 1) &&
            (r.verb(i + 1).kind != verb_kind::none || (nx.size() > 4 && nx.ends_with("ing")))) ||
           (w == "back" && nx == "and" && r.is(i + 2, "forth")) ||
+          // "make rounds of X and Y", "do your rounds"
+          ((w == "rounds" || w == "round") && (r.is(i - 1, "make") || r.is(i - 1, "do") ||
+                                               r.is(i - 1, "your") || r.is(i - 1, "doing"))) ||
           // "never stop visiting X", "without stopping", "don't stop going to X"
           (is_stop_word(w) && i > 0 && detail::is_negator(r.word(i - 1))) ||
           (is_stop_word(w) && r.is(i - 1, "t")) ||

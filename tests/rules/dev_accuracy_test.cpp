@@ -105,6 +105,7 @@ TEST(new_domains, hospital) { check_hand_written("heldout2/hospital", 0.95); }
 TEST(new_domains, harbour) { check_hand_written("heldout3/harbour", 0.95); }
 TEST(new_domains, home) { check_hand_written("heldout4/home", 0.95); }
 TEST(new_domains, mine) { check_hand_written("heldout5/mine", 0.95); }
+TEST(new_domains, airport) { check_hand_written("heldout6/airport", 0.92); }
 
 }  // namespace
 }  // namespace cottl::rules
