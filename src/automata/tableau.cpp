@@ -117,10 +117,8 @@ void reduce_group(std::vector<term*>& group, bool ignore_labels) {
   group.resize(k);
 }
 
-// Within terms sharing successor: drop b when some a postpones no more and a's literals over
-// `ctx` are among b's (its other literals cannot clash with anything to come).
-void reduce_in(std::vector<term>& terms, std::uint64_t ctx) {
-  if (terms.size() < 2) return;
+// The terms grouped by their successor (the ids of `next`), in a stable order.
+std::map<std::vector<std::uint32_t>, std::vector<term*>> by_successor(std::vector<term>& terms) {
   std::map<std::vector<std::uint32_t>, std::vector<term*>> groups;
   for (term& t : terms) {
     std::vector<std::uint32_t> k;
@@ -128,6 +126,14 @@ void reduce_in(std::vector<term>& terms, std::uint64_t ctx) {
     for (const formula f : t.next) k.push_back(f.id());
     groups[std::move(k)].push_back(&t);
   }
+  return groups;
+}
+
+// Within terms sharing successor: drop b when some a postpones no more and a's literals over
+// `ctx` are among b's (its other literals cannot clash with anything to come).
+void reduce_in(std::vector<term>& terms, std::uint64_t ctx) {
+  if (terms.size() < 2) return;
+  auto groups = by_successor(terms);
   std::vector<term> out;
   out.reserve(terms.size());
   for (auto& [k, group] : groups) {
@@ -157,13 +163,7 @@ void reduce_in(std::vector<term>& terms, std::uint64_t ctx) {
 
 void reduce(std::vector<term>& terms, bool ignore_labels) {
   if (terms.size() < 2) return;
-  std::map<std::vector<std::uint32_t>, std::vector<term*>> groups;
-  for (term& t : terms) {
-    std::vector<std::uint32_t> k;
-    k.reserve(t.next.size());
-    for (const formula f : t.next) k.push_back(f.id());
-    groups[std::move(k)].push_back(&t);
-  }
+  auto groups = by_successor(terms);
   std::vector<term> out;
   out.reserve(terms.size());
   for (auto& [k, group] : groups) {

@@ -6,7 +6,9 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <unordered_set>
 
 #ifndef COTTL_WORDNET_DIR
@@ -17,8 +19,17 @@ namespace cottl::nlp::detail {
 
 namespace {
 
-std::unordered_set<std::string> load_words() {
-  std::unordered_set<std::string> words;
+// Looked up by string_view without building a string (C++20 heterogeneous lookup).
+struct word_hash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view w) const noexcept {
+    return std::hash<std::string_view>{}(w);
+  }
+};
+using word_set = std::unordered_set<std::string, word_hash, std::equal_to<>>;
+
+word_set load_words() {
+  word_set words;
   const char* env = std::getenv("COTTL_WORDNET_DIR");
   const std::string dir = env != nullptr && *env != '\0' ? env : COTTL_WORDNET_DIR;
   for (const char* file : {"index.noun", "index.verb", "index.adj", "index.adv", "noun.exc",
@@ -40,8 +51,8 @@ std::unordered_set<std::string> load_words() {
 }  // namespace
 
 bool is_english_word(std::string_view w) {
-  static const std::unordered_set<std::string> words = load_words();
-  return words.contains(std::string(w));
+  static const word_set words = load_words();
+  return words.contains(w);
 }
 
 }  // namespace cottl::nlp::detail

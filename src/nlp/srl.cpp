@@ -64,6 +64,16 @@ bool is_staying_word(std::string_view w) {
   return false;
 }
 
+// What follows a subject: "X is / was / got / seems …" and "X must / should / has …".
+bool is_copula(std::string_view w) {
+  return w == "is" || w == "are" || w == "was" || w == "were" || w == "got" || w == "seem" ||
+         w == "seems" || w == "look" || w == "looks";
+}
+bool is_modal(std::string_view w) {
+  return w == "must" || w == "should" || w == "may" || w == "can" || w == "cannot" ||
+         w == "will" || w == "shall" || w == "has" || w == "have" || w == "needs";
+}
+
 // Words after a place that say it must not be entered: "X is off limits", "X is closed".
 bool is_forbidding_word(std::string_view w) {
   return w == "forbidden" || w == "prohibited" || w == "closed" || w == "blocked" ||
@@ -153,10 +163,11 @@ class reader {
 };
 
 // A slip in a long connective that leaves no English word ("befor", "unitl", "whenver").
+// (The word list is consulted only for a near miss, not for every word.)
 std::string_view connective_spelling(std::string_view w) {
-  if (w.size() < 5 || detail::is_english_word(w)) return w;
+  if (w.size() < 5) return w;
   for (std::string_view c : {"before", "until", "whenever"}) {
-    if (w != c && detail::edit_distance(w, c, 1) <= 1) return c;
+    if (w != c && detail::edit_distance(w, c, 1) <= 1 && !detail::is_english_word(w)) return c;
   }
   return w;
 }
@@ -333,7 +344,14 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
 // "remain here", "stay put", "never leave it" (where one already is).
 void resolve_pronouns(grounding& g) {
   auto& ms = g.mentions;
-  auto refers = [&g, &ms](std::size_t i) {
+  // a negator among the three words before the verb at i - 1 ("do not go there")
+  auto negated_before = [&g](std::size_t i) {
+    for (std::size_t k = i - 1; k-- > 0 && k + 4 > i;) {
+      if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t") return true;
+    }
+    return false;
+  };
+  auto refers = [&g, &ms, &negated_before](std::size_t i) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
@@ -372,9 +390,7 @@ void resolve_pronouns(grounding& g) {
     // the goal, which need not be the place named last).
     if (w == "there" && detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion &&
         i >= 2) {
-      for (std::size_t k = i - 1; k-- > 0 && k + 4 > i;) {
-        if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t") return true;
-      }
+      if (negated_before(i)) return true;
     }
     const detail::verb_entry v = detail::lookup_verb(g.tokens[i - 1]);
     // ("wait there" is a pause before what comes next, not staying for good, unless it says
@@ -399,9 +415,7 @@ void resolve_pronouns(grounding& g) {
       return true;
     }
     if (v.kind == detail::verb_kind::depart && (w == "it" || w == "there" || w == "here")) {
-      for (std::size_t k = i - 1; k-- > 0 && k + 4 > i;) {
-        if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t") return true;
-      }
+      if (negated_before(i)) return true;
     }
     return false;
   };
@@ -550,11 +564,7 @@ labelling role_labeller::label(std::string_view instruction) const {
         bool subject = false;
         if (r.mention(after) >= 0) {
           const std::size_t end = mentions[static_cast<std::size_t>(r.mention(after))].last;
-          for (std::string_view v : {"must", "should", "is", "are", "was", "were", "may", "can",
-                                     "cannot", "will", "has", "have", "needs", "shall", "got",
-                                     "seem", "seems", "look", "looks"}) {
-            subject = subject || r.is(end, v);
-          }
+          subject = is_copula(r.word(end)) || is_modal(r.word(end));
         }
         if ((r.mention(after) >= 0 && !subject) || aside[std::min(i + 1, n - 1)] ||
             ((r.is(i + 1, "and") || r.is(i + 1, "or")) &&
@@ -1130,12 +1140,8 @@ labelling role_labeller::label(std::string_view instruction) const {
           j = mentions[static_cast<std::size_t>(r.mention(k))].last;
         }
       }();
-      const mention said_of{.proposition = m.proposition, .first = m.first, .last = said_at,
-                            .text = m.text, .score = m.score, .phrase = m.phrase};
       bool described = false;
-      if ((r.is(m.last, "is") || r.is(m.last, "are") || r.is(m.last, "was") ||
-           r.is(m.last, "were") || r.is(m.last, "got") || r.is(m.last, "seem") ||
-           r.is(m.last, "seems") || r.is(m.last, "look") || r.is(m.last, "looks")) &&
+      if (is_copula(r.word(m.last)) &&
           q.last_verb == verb_kind::none && !q.destination_prep && !q.path && !q.neg &&
           // ("until the breakwater is inspected", "once X is reached": the event names X)
           cl.link != link::until && cl.link != link::once && cl.link != link::after &&
@@ -1148,7 +1154,7 @@ labelling role_labeller::label(std::string_view instruction) const {
       }
       // "X is off limits", "X is closed today", "X are forbidden": X is avoided.
       // "X is never to be used", "X must not be entered", "X should never be visited".
-      const std::size_t sl = said_of.last;
+      const std::size_t sl = said_at;
       if ((r.is(sl, "is") || r.is(sl, "are") || r.is(sl, "must") || r.is(sl, "should") ||
            r.is(sl, "may") || r.is(sl, "can") || r.is(sl, "cannot")) &&
           q.last_verb == verb_kind::none && !q.destination_prep) {

@@ -605,11 +605,11 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
                       (goals.back().clause == ci || cl.link == nlp::link::conj ||
                        (cl.link == nlp::link::then && cl.cue.empty())))) {
             // ("eventually be at A and eventually be at B": two goals, each in its own time)
-            goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, true});
-            goals.back().sometime = r->sometime;
+            goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, true, false,
+                             r->sometime});
           } else {
-            goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, false});
-            goals.back().sometime = r->sometime;
+            goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, false, false,
+                             r->sometime});
           }
           break;
         }
