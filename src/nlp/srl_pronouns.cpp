@@ -1,0 +1,109 @@
+#include <algorithm>
+
+#include "srl_internal.hpp"
+
+namespace cottl::nlp::detail {
+
+// Pronouns for the place named last: "through it", "past it" (a waypoint), "stay there",
+// "remain here", "stay put", "never leave it" (where one already is).
+void resolve_pronouns(grounding& g) {
+  auto& ms = g.mentions;
+  // a negator among the three words before the verb at i - 1 ("do not go there")
+  auto negated_before = [&g](std::size_t i) {
+    for (std::size_t k = i - 1; k-- > 0 && k + 4 > i;) {
+      if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t") return true;
+    }
+    return false;
+  };
+  auto refers = [&g, &ms, &negated_before](std::size_t i) {
+    const std::string_view w = g.tokens[i].norm;
+    const std::string_view prev = g.tokens[i - 1].norm;
+    if (w == "it" && detail::is_path_preposition(prev)) return true;
+    // "X is due for an inspection, make your way there", "... go there": with one place named
+    // before, "there" is that place (not "to get there", the goal of a purpose clause).
+    if (w == "there" && i >= 2 && g.tokens[i - 2].norm != "to" &&
+        !(prev == "way" && i >= 3 && g.tokens[i - 3].norm == "on") &&  // "on your way there"
+        (prev == "way" || detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion)) {
+      std::string only;
+      bool one = true;
+      for (const mention& m : ms) {
+        if (m.last > i) break;
+        if (only.empty()) only = m.proposition;
+        one = one && m.proposition == only;
+      }
+      if (one && !only.empty()) return true;
+    }
+    // "don't move from there", "never go away from there"
+    if (w == "there" && prev == "from") return true;
+    // "keep off it", "stay away from it", "avoid it": the place just named.
+    if ((w == "it" || w == "them") &&
+        (prev == "off" || (prev == "from" && i >= 2 && g.tokens[i - 2].norm == "away") ||
+         (prev == "of" && i >= 2 && g.tokens[i - 2].norm == "out") ||
+                      detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::avoid)) {
+      return true;
+    }
+    // "going back to it", "return to it": the place just named.
+    if (w == "it" && prev == "to" && i >= 2 &&
+        (g.tokens[i - 2].norm == "back" ||
+         detail::lookup_verb(g.tokens[i - 2]).kind == detail::verb_kind::motion)) {
+      return true;
+    }
+    // "never go near it", "do not go there": the place just named.
+    if ((w == "it" || w == "there") && (prev == "near" || prev == "into")) return true;
+    // "do not go there", "never go there" (but "to get there", "before you get there" mean
+    // the goal, which need not be the place named last).
+    if (w == "there" && detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion &&
+        i >= 2) {
+      if (negated_before(i)) return true;
+    }
+    const detail::verb_entry v = detail::lookup_verb(g.tokens[i - 1]);
+    // ("wait there" is a pause before what comes next, not staying for good, unless it says
+    // so: "wait there for good", "wait there forever".)
+    const bool for_good = i + 1 < g.tokens.size() &&
+                          (g.tokens[i + 1].norm == "forever" || g.tokens[i + 1].norm == "for" ||
+                           g.tokens[i + 1].norm == "permanently" ||
+                           g.tokens[i + 1].norm == "indefinitely");
+    if (v.kind == detail::verb_kind::maintain && (std::string_view(v.lemma) != "wait" || for_good)) {
+      return w == "there" || w == "here" || w == "put";
+    }
+    if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
+    // "park yourself there", "settle itself here"
+    if ((w == "there" || w == "here") && i >= 2 && (prev == "yourself" || prev == "itself") &&
+        is_staying_word(g.tokens[i - 2].norm)) {
+      return true;
+    }
+    // "hover over it", "stay in it", "wait at it"
+    if ((w == "it" || w == "there") && i >= 2 && is_staying_word(g.tokens[i - 2].norm) &&
+        (prev == "over" || prev == "at" || prev == "in" || prev == "on" || prev == "above" ||
+         prev == "inside" || prev == "by" || prev == "around" || prev == "about")) {
+      return true;
+    }
+    if (v.kind == detail::verb_kind::depart && (w == "it" || w == "there" || w == "here")) {
+      if (negated_before(i)) return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 1; i < g.tokens.size(); ++i) {
+    if (!refers(i)) continue;
+    bool inside = false;
+    for (const mention& m : ms) inside = inside || (m.first <= i && i < m.last);
+    if (inside) continue;
+    const mention* last = nullptr;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      if (ms[k].last <= i) {
+        last = &ms[k];
+        at = k + 1;
+      }
+    }
+    if (last == nullptr) continue;
+    mention m = *last;
+    m.first = i;
+    m.last = i + 1;
+    m.text = g.tokens[i].text + " (" + last->text + ")";
+    m.phrase = "it";
+    ms.insert(ms.begin() + static_cast<std::ptrdiff_t>(at), std::move(m));
+  }
+}
+
+}  // namespace cottl::nlp::detail
