@@ -1,12 +1,28 @@
 #pragma once
-// Whether a lower-case word is an English word (WordNet's lemmas and irregular forms).
+// Whether a lower-case word is an English word (WordNet's lemmas and irregular forms), and
+// what WordNet says of nouns that name places: their synonyms, and the nouns they are made of.
 
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace cottl::nlp::detail {
 
 /// True for a lemma or irregular form WordNet lists ("branch", "geese"). Loaded once, on first
 /// use, from $COTTL_WORDNET_DIR or /usr/share/wordnet; false for everything when absent.
 [[nodiscard]] bool is_english_word(std::string_view w);
+
+/// True for a lemma WordNet lists as a noun ("camp", "stairwell", "fire_tower").
+[[nodiscard]] bool is_english_noun(std::string_view lemma);
+
+/// True for a lemma WordNet lists as a verb ("fall", "camp").
+[[nodiscard]] bool is_english_verb(std::string_view lemma);
+
+/// The other words for a noun (words joined by '_', as WordNet writes them) in its first two
+/// senses, where that sense is a made thing, a location or a natural object (WordNet's
+/// artifact, location and object files): "falls" for "waterfall", "campground" for
+/// "campsite"; not "response" for "reception" (an act). Lower-case words of three letters or
+/// more only; empty without WordNet.
+[[nodiscard]] std::vector<std::string> place_synonyms(std::string_view lemma);
 
 }  // namespace cottl::nlp::detail

@@ -9,6 +9,7 @@
 
 #include "english.hpp"
 #include "lexicon_internal.hpp"
+#include "srl_lexicon.hpp"
 
 namespace cottl::nlp {
 
@@ -176,6 +177,17 @@ bool better(const entry& a, std::size_t alen, double ascore, const entry& b, std
   return !a.derived && b.derived;
 }
 
+// Token i stands after "<preposition> the", or after "the" in a list that such a phrase opens
+// ("near the printers", "to the kitchen and the elevators"): where one goes, not what one takes.
+bool located_after(const std::vector<token>& tokens, std::size_t i) {
+  if (i < 2 || (tokens[i - 1].norm != "the" && tokens[i - 1].norm != "those")) return false;
+  const std::string_view before = tokens[i - 2].norm;
+  return detail::is_path_preposition(before) || before == "to" || before == "at" ||
+         before == "near" || before == "towards" || before == "toward" || before == "into" ||
+         before == "from" || before == "by" || before == "around" || before == "beside" ||
+         before == "and" || before == "or";
+}
+
 bool coordinator(const token& t) {
   return t.norm == "and" || t.norm == "or" || t.norm == "," || t.norm == "/" || t.norm == "&" ||
          t.norm == "nor";
@@ -332,9 +344,21 @@ grounding grounder::ground(std::string_view instruction) const {
         // A lone word in the plural names things, not the place ("moving containers" in a
         // port whose place is "container terminal").
         // ... and an inflected one a verb: "dad is cooking" with a place "cooking area".
+        // A plural after a preposition and an article is the place by what is there: "near the
+        // printers", "to the elevators" ("pick up the containers" stays a thing).
         const std::string& written = tokens[i].norm;
-        if (e.derived && written != tokens[i].lemma &&
-            (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"))) {
+        // (A word written so in the entry, "falls", and one after its article, "the stairs",
+        // are meant as written.)
+        if (e.derived && written != tokens[i].lemma && written != e.phrase && e.context.empty() &&
+            (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed")) &&
+            !(written.ends_with('s') && located_after(tokens, i))) {
+          continue;
+        }
+        // A word read after an article ("the camp" of "campsite") is not the first noun of a
+        // compound itself ("the water tower").
+        if (e.derived && !e.context.empty() && i + 1 < n && !tokens[i + 1].punct &&
+            !detail::function_word(tokens[i + 1].lemma) &&
+            detail::is_english_noun(tokens[i + 1].lemma)) {
           continue;
         }
         if (e.derived) score *= 0.9;

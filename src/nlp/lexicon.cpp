@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "cottl/base/text.hpp"
+#include "english.hpp"
 #include "lexicon_internal.hpp"
 
 namespace cottl::nlp::detail {
@@ -366,6 +367,69 @@ lexicon::lexicon(const domain& d) {
       phrase_pattern p;
       p.body.push_back(slot_words{w});
       add(pi, p, w, true);
+    }
+  }
+  // What WordNet adds: the other words for a place ("falls" for "waterfall"), and the first
+  // noun of a compound name after an article ("the camp" for "campsite"; the grounder wants no
+  // noun after it: "the water tower" is not the waterfall), where no other proposition uses
+  // them.
+  auto others_use = [&](const std::string& w, std::uint32_t pi) {
+    const auto it = word_users.find(w);
+    return it != word_users.end() &&
+           std::any_of(it->second.begin(), it->second.end(), [&](std::uint32_t q) { return q != pi; });
+  };
+  std::unordered_map<std::string, std::vector<std::uint32_t>> synonym_users;
+  std::vector<std::vector<std::string>> synonyms_of(d.propositions.size());
+  std::vector<std::vector<std::string>> parts_of(d.propositions.size());
+  for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
+    std::set<std::string> names;
+    for (const auto& phrase : plain_phrases[pi]) {
+      std::string lemma;
+      for (const auto& slot : phrase) lemma += (lemma.empty() ? "" : "_") + slot.front();
+      names.insert(lemma);
+    }
+    for (const std::string& lemma : names) {
+      for (const std::string& syn : place_synonyms(lemma)) {
+        if (names.contains(syn)) continue;
+        auto& users_of = synonym_users[syn];
+        if (std::find(users_of.begin(), users_of.end(), pi) == users_of.end()) users_of.push_back(pi);
+        synonyms_of[pi].push_back(syn);
+      }
+      if (lemma.find('_') != std::string::npos || lemma.size() < 7 || !is_english_noun(lemma)) {
+        continue;
+      }
+      for (std::size_t k = 4; k + 3 <= lemma.size(); ++k) {
+        const std::string head = lemma.substr(0, k);
+        if (is_english_noun(head) && is_english_noun(lemma.substr(k)) && !function_word(head)) {
+          parts_of[pi].push_back(head);
+          break;
+        }
+      }
+    }
+  }
+  for (std::uint32_t pi = 0; pi < synonyms_of.size(); ++pi) {
+    for (const std::string& syn : synonyms_of[pi]) {
+      std::string text = syn;
+      std::replace(text.begin(), text.end(), '_', ' ');
+      const auto words = word_keys(text);
+      if (synonym_users[syn].size() != 1 || words.empty() ||
+          (words.size() == 1 && (function_word(words[0]) || single_words[pi].contains(words[0]))) ||
+          std::any_of(words.begin(), words.end(), [&](const std::string& w) { return others_use(w, pi); })) {
+        continue;
+      }
+      // (a word that is also a verb names the place after an article: "the falls", not "it
+      // falls")
+      const bool verb = words.size() == 1 && is_english_verb(words[0]);
+      if (auto compiled = compile_phrase(verb ? "the|a|an|this|that|these|those ...1 " + text : text);
+          compiled) {
+        add(pi, *compiled, text, true);
+      }
+    }
+    for (const std::string& head : parts_of[pi]) {
+      if (others_use(head, pi) || synonym_users.contains(head)) continue;
+      if (auto compiled = compile_phrase("the|a|an|this|that|these|those ...1 " + head); compiled) {
+        add(pi, *compiled, head, true);
+      }
     }
   }
   users.assign(keys.size(), {});

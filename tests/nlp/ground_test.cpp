@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <thread>
@@ -273,3 +275,56 @@ TEST(ground, concurrent_use_gives_the_same_answers) {
 }
 
 }  // namespace
+
+// A domain that lists no phrases: names alone, as a user in a hurry writes it (a quarry site,
+// made up for this test).
+const grounder& names_only() {
+  static const grounder g = [] {
+    auto d = cottl::nlp::parse_domain(R"(name = "quarry"
+syntax = "infix"
+[[proposition]]
+name = "waterfall"
+[[proposition]]
+name = "campsite"
+[[proposition]]
+name = "printer_area"
+[[proposition]]
+name = "weighbridge"
+[[proposition]]
+name = "container_terminal"
+)",
+                                      "quarry.toml");
+    if (!d) throw std::runtime_error(d.error().what());
+    return grounder(*d);
+  }();
+  return g;
+}
+
+TEST(ground, a_plural_after_a_preposition_and_an_article_names_the_place) {
+  const grounder& g = names_only();
+  EXPECT_EQ(joined(g.ground("stay near the printers").propositions()), "printer_area");
+  EXPECT_EQ(joined(g.ground("go to the weighbridge and the printers").propositions()),
+            "printer_area weighbridge");
+  // the things themselves, not the place
+  EXPECT_EQ(joined(g.ground("pick up the containers").propositions()), "");
+  EXPECT_EQ(joined(g.ground("moving containers").propositions()), "");
+}
+
+TEST(ground, wordnet_synonyms_and_compound_heads_name_places) {
+  const char* dir = std::getenv("COTTL_WORDNET_DIR");
+  if (!std::filesystem::exists(std::string(dir != nullptr && *dir != '\0' ? dir : "/usr/share/wordnet") +
+                               "/index.noun")) {
+    GTEST_SKIP() << "WordNet (Debian's wordnet-base) is not installed; `make` installs it";
+  }
+  const grounder& g = names_only();
+  // WordNet: waterfall = falls; campsite = campground
+  EXPECT_EQ(joined(g.ground("fly over the falls").propositions()), "waterfall");
+  EXPECT_EQ(joined(g.ground("land at the campground").propositions()), "campsite");
+  // the first noun of a compound, after an article
+  EXPECT_EQ(joined(g.ground("go back to the camp").propositions()), "campsite");
+  EXPECT_EQ(joined(g.ground("circle the water tower").propositions()), "");
+  EXPECT_EQ(joined(g.ground("camp somewhere else").propositions()), "");
+  // the sense of a thing or place only: "fall" is no synonym, and "falls" alone as a verb
+  // after no article stays a verb
+  EXPECT_EQ(joined(g.ground("if it falls over, stop").propositions()), "");
+}
