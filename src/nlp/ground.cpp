@@ -177,11 +177,19 @@ bool better(const entry& a, std::size_t alen, double ascore, const entry& b, std
   return !a.derived && b.derived;
 }
 
-// Token i stands after "<preposition> the", or after "the" in a list that such a phrase opens
-// ("near the printers", "to the kitchen and the elevators"): where one goes, not what one takes.
+// Token i stands after "<preposition> the" or "<verb of motion, passing, avoiding, looking>
+// the", or after "the" in a list that such a phrase opens ("near the printers", "visit the
+// elevators", "to the kitchen and the printers"): where one goes, not what one takes.
 bool located_after(const std::vector<token>& tokens, std::size_t i) {
   if (i < 2 || (tokens[i - 1].norm != "the" && tokens[i - 1].norm != "those")) return false;
   const std::string_view before = tokens[i - 2].norm;
+  // ("visit the printers", "pass the elevators", "avoid the stairs", "check the toilets")
+  const detail::verb_kind k = detail::lookup_verb(tokens[i - 2]).kind;
+  if (k == detail::verb_kind::motion || k == detail::verb_kind::traverse ||
+      k == detail::verb_kind::avoid || k == detail::verb_kind::perceive ||
+      k == detail::verb_kind::depart) {
+    return true;
+  }
   return detail::is_path_preposition(before) || before == "to" || before == "at" ||
          before == "near" || before == "towards" || before == "toward" || before == "into" ||
          before == "from" || before == "by" || before == "around" || before == "beside" ||

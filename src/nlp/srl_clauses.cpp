@@ -461,13 +461,24 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
       out.clauses[c + 1].first_marked = true;
     }
   }
-  // "When X, go to Y, and this applies every time": the condition holds each time.
+  // "When X, go to Y, and this applies every time", "…, always": the condition holds each time.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
     if (names_in[c]) continue;
     bool every_time = false;
     for (std::size_t i = out.clauses[c].first; i + 1 < out.clauses[c].last + 1; ++i) {
       if ((r.is(i, "every") || r.is(i, "each")) && r.is(i + 1, "time")) every_time = true;
     }
+    // "When X, go to Y after, always": a lone "always" says the same.
+    bool only_always = false;
+    for (std::size_t i = out.clauses[c].first; i < out.clauses[c].last; ++i) {
+      if (r.is(i, "always")) {
+        only_always = true;
+      } else if (!detail::is_punctuation(r.word(i)) && !r.is(i, "and")) {
+        only_always = false;
+        break;
+      }
+    }
+    every_time = every_time || only_always;
     if (!every_time) continue;
     for (std::size_t k = 0; k < c; ++k) {
       const link lk = out.clauses[k].link;

@@ -6,6 +6,12 @@ namespace cottl::nlp::detail {
 
 // Pronouns for the place named last: "through it", "past it" (a waypoint), "stay there",
 // "remain here", "stay put", "never leave it" (where one already is).
+namespace {
+
+bool sentence_mark(std::string_view w) { return w == "." || w == "!" || w == "?" || w == ";"; }
+
+}  // namespace
+
 void resolve_pronouns(grounding& g) {
   auto& ms = g.mentions;
   // a negator among the three words before the verb at i - 1 ("do not go there")
@@ -62,9 +68,29 @@ void resolve_pronouns(grounding& g) {
     const bool for_good = i + 1 < g.tokens.size() &&
                           (g.tokens[i + 1].norm == "forever" || g.tokens[i + 1].norm == "for" ||
                            g.tokens[i + 1].norm == "permanently" ||
-                           g.tokens[i + 1].norm == "indefinitely");
-    if (v.kind == detail::verb_kind::maintain && (std::string_view(v.lemma) != "wait" || for_good)) {
+                           g.tokens[i + 1].norm == "indefinitely" ||
+                           (g.tokens[i + 1].norm == "until" && i + 2 < g.tokens.size() &&
+                            g.tokens[i + 2].norm == "further"));
+    // (…and "wait there" with no place named after it: the plan ends there.)
+    // (a place avoided after it does not count: "wait there, without ever passing X")
+    const bool last_place = std::none_of(ms.begin(), ms.end(), [&](const mention& m) {
+      if (m.first <= i) return false;
+      for (std::size_t k = m.first; k-- > i + 1 && k + 6 > m.first;) {
+        if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t" ||
+            detail::lookup_verb(g.tokens[k]).kind == detail::verb_kind::avoid) {
+          return false;
+        }
+      }
+      return true;
+    });
+    if (v.kind == detail::verb_kind::maintain &&
+        (std::string_view(v.lemma) != "wait" || for_good || last_place)) {
       return w == "there" || w == "here" || w == "put";
+    }
+    // "stay docked there", "remain parked here"
+    if ((w == "there" || w == "here") && i >= 2 && prev.size() > 3 && prev.ends_with("ed") &&
+        detail::lookup_verb(g.tokens[i - 2]).kind == detail::verb_kind::maintain) {
+      return true;
     }
     if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
     // "park yourself there", "settle itself here"
@@ -97,6 +123,32 @@ void resolve_pronouns(grounding& g) {
       }
     }
     if (last == nullptr) continue;
+    // "go to A via B and stay there": the place gone to, not the one passed on the way.
+    const auto word_before = [&g](const mention& x, std::size_t back) {
+      std::size_t k = x.first;
+      while (k > 0 && (g.tokens[k - 1].norm == "the" || g.tokens[k - 1].norm == "a")) --k;
+      return k >= back ? std::string_view(g.tokens[k - back].norm) : std::string_view();
+    };
+    const auto passed = [&](const mention& x) {
+      return detail::is_path_preposition(word_before(x, 1)) ||
+             (word_before(x, 1) == "of" && word_before(x, 2) == "way");
+    };
+    const std::string_view pronoun = g.tokens[i].norm;
+    if ((pronoun == "there" || pronoun == "put" || pronoun == "here") && passed(*last)) {
+      for (std::size_t k = at - 1; k-- > 0;) {
+        const mention& x = ms[k];
+        bool same_sentence = true;
+        for (std::size_t t = x.last; t < last->first; ++t) {
+          same_sentence = same_sentence && !sentence_mark(g.tokens[t].norm);
+        }
+        if (!same_sentence) break;
+        const std::string_view b = word_before(x, 1);
+        if (b == "to" || b == "into" || b == "reach" || b == "at") {
+          last = &x;  // (the new mention still goes in at token i)
+          break;
+        }
+      }
+    }
     mention m = *last;
     m.first = i;
     m.last = i + 1;

@@ -64,7 +64,10 @@ const labelled cases[] = {
   {"clean_up", "walk through either the blue or the yellow room toward the green room", "B:path Y:path C:destination"},
   {"clean_up", "avoid the green room", "C:avoid"},
   {"clean_up", "stay in the red room", "R:stay"},
-  {"clean_up", "go into the yellow room and wait there", "Y:destination"},
+  // "wait there" is a pause before what comes next, and the end of the plan when nothing does
+  {"clean_up", "go into the yellow room, wait there, then go to the red room",
+   "Y:destination R:destination"},
+  {"clean_up", "go into the yellow room and wait there", "Y:destination Y:stay"},
   {"clean_up", "move to the red room , grab the chair and drag it into the green room", "R:destination Z:destination"},
   {"clean_up", "leave the green room and walk to the blue room", "C:source B:destination"},
   {"clean_up", "head into the green room and then leave it for the far door to the blue room", "C:destination B:destination"},
