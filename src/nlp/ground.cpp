@@ -181,10 +181,17 @@ bool better(const entry& a, std::size_t alen, double ascore, const entry& b, std
 // the", or after "the" in a list that such a phrase opens ("near the printers", "visit the
 // elevators", "to the kitchen and the printers"): where one goes, not what one takes.
 bool located_after(const std::vector<token>& tokens, std::size_t i) {
-  if (i < 2 || (tokens[i - 1].norm != "the" && tokens[i - 1].norm != "those")) return false;
-  const std::string_view before = tokens[i - 2].norm;
+  if (i < 1) return false;
+  std::size_t b = i - 1;  // the word before, past an article
+  if (tokens[b].norm == "the" || tokens[b].norm == "those") {
+    if (b == 0) return false;
+    --b;
+  } else if (!tokens[i].norm.ends_with("ing")) {
+    return false;  // ("moving containers"; but "to packing", "between the bay and packing")
+  }
+  const std::string_view before = tokens[b].norm;
   // ("visit the printers", "pass the elevators", "avoid the stairs", "check the toilets")
-  const detail::verb_kind k = detail::lookup_verb(tokens[i - 2]).kind;
+  const detail::verb_kind k = detail::lookup_verb(tokens[b]).kind;
   if (k == detail::verb_kind::motion || k == detail::verb_kind::traverse ||
       k == detail::verb_kind::avoid || k == detail::verb_kind::perceive ||
       k == detail::verb_kind::depart) {
@@ -359,7 +366,7 @@ grounding grounder::ground(std::string_view instruction) const {
         // are meant as written.)
         if (e.derived && written != tokens[i].lemma && written != e.phrase && e.context.empty() &&
             (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed")) &&
-            !(written.ends_with('s') && located_after(tokens, i))) {
+            !((written.ends_with('s') || written.ends_with("ing")) && located_after(tokens, i))) {
           continue;
         }
         // A word read after an article ("the camp" of "campsite") is not the first noun of a

@@ -2,6 +2,7 @@
 // "blue room" when no other proposition says blue), and the typo-tolerance helpers.
 
 #include <algorithm>
+#include <array>
 #include <set>
 #include <unordered_set>
 
@@ -101,6 +102,43 @@ std::vector<std::string> word_keys(std::string_view text) {
   std::vector<std::string> out;
   for (const token& t : tokenize(text)) {
     if (!t.punct) out.push_back(match_key(t.lemma));
+  }
+  return out;
+}
+
+// A number of three digits as people say it: "310" -> "three ten", "three one oh", "three
+// hundred and ten"; "204" -> "two oh four", "two zero four", "two hundred four". (The
+// tokenizer turns the number words into digits again, so these match "three ten" and "3 10".)
+std::vector<std::string> spoken_numbers(std::string_view key) {
+  std::vector<std::string> out;
+  if (key.size() != 3 || !std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+      key[0] == '0') {
+    return out;
+  }
+  static const std::array<std::string_view, 20> small = {
+      "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+      "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen",
+      "nineteen"};
+  static const std::array<std::string_view, 10> tens = {
+      "", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"};
+  auto digit = [](char c) { return static_cast<std::size_t>(c - '0'); };
+  auto two = [&](std::size_t n) {
+    if (n < 20) return std::string(small[n]);
+    return std::string(tens[n / 10]) + (n % 10 != 0 ? " " + std::string(small[n % 10]) : "");
+  };
+  const std::string first(small[digit(key[0])]);
+  const std::size_t rest = digit(key[1]) * 10 + digit(key[2]);
+  for (const std::string_view z : {"oh", "zero"}) {
+    std::string each = first;
+    for (std::size_t k = 1; k < 3; ++k) each += " " + (key[k] == '0' ? std::string(z) : std::string(small[digit(key[k])]));
+    out.push_back(each);
+  }
+  if (rest >= 10) out.push_back(first + " " + two(rest));
+  if (rest == 0) {
+    out.push_back(first + " hundred");
+  } else {
+    out.push_back(first + " hundred " + two(rest));
+    out.push_back(first + " hundred and " + two(rest));
   }
   return out;
 }
@@ -363,7 +401,9 @@ lexicon::lexicon(const domain& d) {
   for (std::uint32_t pi = 0; pi < plain_words.size(); ++pi) {
     for (const auto& w : plain_words[pi]) {
       if (word_users[w].size() != 1 || single_words[pi].contains(w)) continue;
-      if (function_word(w) || numeric_key(w) || w.size() < 3) continue;
+      // (a room number of three digits or more does: "bring it to 310")
+      const bool long_number = numeric_key(w) && w.size() >= 3 && w.back() >= '0' && w.back() <= '9';
+      if (function_word(w) || (numeric_key(w) && !long_number) || w.size() < 3) continue;
       phrase_pattern p;
       p.body.push_back(slot_words{w});
       add(pi, p, w, true);
@@ -407,6 +447,58 @@ lexicon::lexicon(const domain& d) {
       }
     }
   }
+  // The head noun of a longer name has WordNet's other words too when only this proposition
+  // uses it ("lift" for the service elevator).
+  std::vector<std::set<std::string>> head_of(d.propositions.size());
+  for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
+    for (const auto& phrase : plain_phrases[pi]) {
+      if (phrase.size() < 2 || others_use(phrase.back().front(), pi)) continue;
+      const std::string& head = phrase.back().front();
+      if (function_word(head) || numeric_key(head)) continue;
+      for (const std::string& syn : place_synonyms(head)) {
+        if (syn.find('_') != std::string::npos) continue;
+        auto& users_of = synonym_users[syn];
+        if (std::find(users_of.begin(), users_of.end(), pi) == users_of.end()) users_of.push_back(pi);
+        synonyms_of[pi].push_back(syn);
+      }
+    }
+  }
+  // Other ways to say a name: its initials ("qc" for quality control), its words run together
+  // ("paintshop"), and a room number spoken ("three ten", "two oh four").
+  std::unordered_map<std::string, std::vector<std::uint32_t>> spoken_users;
+  std::vector<std::vector<std::string>> spoken_of(d.propositions.size());
+  auto say = [&](std::uint32_t pi, std::string text) {
+    auto& users_of = spoken_users[text];
+    if (std::find(users_of.begin(), users_of.end(), pi) == users_of.end()) users_of.push_back(pi);
+    spoken_of[pi].push_back(std::move(text));
+  };
+  for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
+    for (const auto& phrase : plain_phrases[pi]) {
+      std::string initials, fused;
+      bool words_only = phrase.size() >= 2;
+      for (const auto& slot : phrase) {
+        const std::string& w = slot.back();  // the written form when it differs from the lemma
+        words_only = words_only && !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+                       return c >= 'a' && c <= 'z';
+                     });
+        if (!w.empty()) initials += w[0];
+        fused += w;
+      }
+      if (words_only) {
+        if (!is_english_word(initials) && !function_word(initials)) say(pi, initials);
+        if (phrase.size() == 2) say(pi, fused);
+      }
+      for (const auto& slot : phrase) {
+        for (std::string& form : spoken_numbers(slot.front())) say(pi, std::move(form));
+      }
+    }
+  }
+  for (std::uint32_t pi = 0; pi < spoken_of.size(); ++pi) {
+    for (const std::string& text : spoken_of[pi]) {
+      if (spoken_users[text].size() != 1) continue;
+      if (auto compiled = compile_phrase(text); compiled) add(pi, *compiled, text, true);
+    }
+  }
   for (std::uint32_t pi = 0; pi < synonyms_of.size(); ++pi) {
     for (const std::string& syn : synonyms_of[pi]) {
       std::string text = syn;
@@ -420,7 +512,9 @@ lexicon::lexicon(const domain& d) {
       // (a word that is also a verb names the place after an article: "the falls", not "it
       // falls")
       const bool verb = words.size() == 1 && is_english_verb(words[0]);
-      if (auto compiled = compile_phrase(verb ? "the|a|an|this|that|these|those ...1 " + text : text);
+      if (auto compiled = compile_phrase(
+              verb ? "the|a|an|this|that|these|those|via|through|by|to|into|at|from|near|past ...1 " + text
+                   : text);
           compiled) {
         add(pi, *compiled, text, true);
       }

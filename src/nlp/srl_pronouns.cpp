@@ -77,6 +77,7 @@ void resolve_pronouns(grounding& g) {
       if (m.first <= i) return false;
       for (std::size_t k = m.first; k-- > i + 1 && k + 6 > m.first;) {
         if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t" ||
+            g.tokens[k].norm == "away" || g.tokens[k].norm == "clear" ||
             detail::lookup_verb(g.tokens[k]).kind == detail::verb_kind::avoid) {
           return false;
         }

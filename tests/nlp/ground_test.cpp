@@ -292,6 +292,16 @@ name = "printer_area"
 name = "weighbridge"
 [[proposition]]
 name = "container_terminal"
+[[proposition]]
+name = "quality_control"
+[[proposition]]
+name = "paint_shop"
+[[proposition]]
+name = "room_310"
+[[proposition]]
+name = "room_204"
+[[proposition]]
+name = "service_elevator"
 )",
                                       "quarry.toml");
     if (!d) throw std::runtime_error(d.error().what());
@@ -327,4 +337,30 @@ TEST(ground, wordnet_synonyms_and_compound_heads_name_places) {
   // the sense of a thing or place only: "fall" is no synonym, and "falls" alone as a verb
   // after no article stays a verb
   EXPECT_EQ(joined(g.ground("if it falls over, stop").propositions()), "");
+}
+
+TEST(ground, initials_fused_words_and_spoken_room_numbers_name_places) {
+  const grounder& g = names_only();
+  EXPECT_EQ(joined(g.ground("go to QC").propositions()), "quality_control");
+  EXPECT_EQ(joined(g.ground("stay out of the paintshop").propositions()), "paint_shop");
+  EXPECT_EQ(joined(g.ground("bring it to 310").propositions()), "room_310");
+  EXPECT_EQ(joined(g.ground("the guest in three ten").propositions()), "room_310");
+  EXPECT_EQ(joined(g.ground("room two oh four please").propositions()), "room_204");
+  EXPECT_EQ(joined(g.ground("two hundred and four, then three hundred ten").propositions()),
+            "room_204 room_310");
+  // a number that is no room stays a number
+  EXPECT_EQ(joined(g.ground("wait for two minutes").propositions()), "");
+}
+
+TEST(ground, the_head_of_a_name_has_its_wordnet_synonyms) {
+  const char* dir = std::getenv("COTTL_WORDNET_DIR");
+  if (!std::filesystem::exists(std::string(dir != nullptr && *dir != '\0' ? dir : "/usr/share/wordnet") +
+                               "/index.noun")) {
+    GTEST_SKIP() << "WordNet (Debian's wordnet-base) is not installed; `make` installs it";
+  }
+  const grounder& g = names_only();
+  // elevator = lift; "lift" is a verb too, so only after an article or a preposition
+  EXPECT_EQ(joined(g.ground("go up in the lift").propositions()), "service_elevator");
+  EXPECT_EQ(joined(g.ground("go there via lift").propositions()), "service_elevator");
+  EXPECT_EQ(joined(g.ground("lift the box").propositions()), "");
 }
