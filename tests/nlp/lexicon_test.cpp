@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "nlp/lexicon_internal.hpp"
 
 namespace {
@@ -90,14 +93,19 @@ name = "landmark_1"
                                     "t.toml");
   ASSERT_TRUE(d) << d.error().what();
   const lexicon lex(*d);
-  std::size_t derived = 0;
+  std::set<std::string> derived;
   for (const auto& e : lex.entries) {
     if (!e.derived) continue;
-    ++derived;
+    derived.insert(e.phrase);
     EXPECT_NE(e.phrase, "room");  // shared by two propositions
-    EXPECT_NE(e.phrase, "1");     // a number never stands alone
+    EXPECT_NE(e.phrase, "1");     // a short number never stands alone
   }
-  EXPECT_EQ(derived, 3U);  // red, blue, landmark
+  // the distinctive words, and the names run together; "rr" are red room's initials ("br",
+  // bromine, is an English word and no initials where WordNet is installed)
+  for (const char* w : {"red", "blue", "landmark", "redroom", "blueroom", "rr"}) {
+    EXPECT_TRUE(derived.contains(w)) << w;
+  }
+  EXPECT_LE(derived.size(), 7U);
   const auto* room = lex.find("room");
   ASSERT_NE(room, nullptr);
   EXPECT_EQ(lex.users[*room].size(), 2U);
