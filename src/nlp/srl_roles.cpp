@@ -44,6 +44,12 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
           (is_stop_word(w) && r.is(i - 1, "t")) ||
           // "cycle / loop / circle / alternate between (or through) X and Y"
           w == "repeat" || w == "repeating" ||
+          // "every hour check X", "hourly": a round that comes back
+          w == "hourly" || w == "nightly" ||
+          ((w == "every" || w == "each") &&
+           (nx == "hour" || nx == "minute" || nx == "minutes" || nx == "hours" || nx == "day" ||
+            nx == "morning" || nx == "evening" || nx == "night" || nx == "shift" ||
+            nx == "half")) ||
           ((w == "loop" || w == "looping" || w == "circuit" || w == "circle") &&
            r.mention(i + 1 + (r.is(i + 1, "the") ? 1 : 0)) >= 0) ||
           ((w == "cycle" || w == "cycling" || w == "loop" || w == "looping" ||
@@ -217,10 +223,14 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
           q.last_verb == verb_kind::none) {
         where_clause = true;
       }
-      if (r.is(sl, "is") || r.is(sl, "are") || r.is(sl, "will")) {
+      if (r.is(sl, "is") || r.is(sl, "are") || r.is(sl, "will") || r.is(sl, "stays") ||
+          r.is(sl, "remains")) {
         for (std::size_t i = sl + 1; i < sl + 5 && i < cl.last; ++i) {
           const std::string_view a = r.word(i);
-          if (is_forbidding_word(a) || (a == "off" && r.is(i + 1, "limits")) ||
+          // ("X is a no-fly zone", "a no-go area", "no entry")
+          const bool no_go = a == "no" && (r.is(i + 1, "fly") || r.is(i + 1, "go") ||
+                                           r.is(i + 1, "entry") || r.is(i + 1, "access"));
+          if (is_forbidding_word(a) || no_go || (a == "off" && r.is(i + 1, "limits")) ||
               (a == "out" && r.is(i + 1, "of") && r.is(i + 2, "bounds")) ||
               (a == "not" && (r.is(i + 1, "allowed") || r.is(i + 1, "permitted") ||
                               r.is(i + 1, "accessible") || r.is(i + 1, "safe")))) {

@@ -106,6 +106,12 @@ TEST(new_domains, harbour) { check_hand_written("heldout3/harbour", 0.95); }
 TEST(new_domains, home) { check_hand_written("heldout4/home", 0.95); }
 TEST(new_domains, mine) { check_hand_written("heldout5/mine", 0.95); }
 TEST(new_domains, airport) { check_hand_written("heldout6/airport", 0.92); }
+// written this session, scored once before any change for them (office 81.3%, park 74.7%,
+// hotel 79.3%, factory 64.7%); the floors guard what was built after
+TEST(new_domains, office) { check_hand_written("heldout7/office", 0.90); }
+TEST(new_domains, park_without_phrases) { check_hand_written("heldout8/park", 0.90); }
+TEST(new_domains, hotel) { check_hand_written("heldout9/hotel", 0.94); }
+TEST(new_domains, factory) { check_hand_written("heldout10/factory", 0.86); }
 
 }  // namespace
 }  // namespace cottl::rules

@@ -139,6 +139,12 @@ const expectation cases[] = {
   {"city_blocks", "keep returning to the diner, and whenever you pass elm street go to the pump afterwards", "G F \"Joe's Diner\" & G(\"Elm St\" -> F \"Gas Station\")"},
   // a user's own world (city_blocks): reach and stay (F G)
   {"city_blocks", "go to the diner and stay there", "F G \"Joe's Diner\""},
+  {"city_blocks", "go to the diner via elm street and stay there", "F(\"Elm St\" & F G \"Joe's Diner\")"},
+  {"city_blocks", "drive to the diner and wait there", "F G \"Joe's Diner\""},
+  {"city_blocks", "drive to the diner, wait there, then go to the theatre", "F(\"Joe's Diner\" & F \"Fox Theatre\")"},
+  {"city_blocks", "when you reach elm street go to the diner after, always", "G(\"Elm St\" -> F \"Joe's Diner\")"},
+  {"city_blocks", "every hour check the diner", "G F \"Joe's Diner\""},
+  {"city_blocks", "elm street is a no-go zone, head to the theatre", "F \"Fox Theatre\" & G ! \"Elm St\""},
   {"city_blocks", "drive to xavier hall and never leave it", "F G \"Xavier Hall\""},
   {"city_blocks", "head to the theatre, then to the diner, and remain there for good", "F(\"Fox Theatre\" & F G \"Joe's Diner\")"},
   {"city_blocks", "eventually settle at the gas station", "F G \"Gas Station\""},
