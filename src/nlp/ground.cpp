@@ -203,6 +203,12 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
          before == "and" || before == "or";
 }
 
+bool generic_place_noun(std::string_view w) {
+  return w == "area" || w == "zone" || w == "store" || w == "section" || w == "building" ||
+         w == "site" || w == "facility" || w == "space" || w == "region" || w == "corner" ||
+         w == "location" || w == "spot";
+}
+
 bool coordinator(const token& t) {
   return t.norm == "and" || t.norm == "or" || t.norm == "," || t.norm == "/" || t.norm == "&" ||
          t.norm == "nor";
@@ -428,6 +434,14 @@ grounding grounder::ground(std::string_view instruction) const {
       mt.text = text_of(i, i + m.length);
       mt.score = m.score;
       mt.phrase = m.best->phrase;
+      // "the raw materials store", "the pool area": a generic place noun after the name
+      // belongs to the mention (so lists and choices read on past it).
+      const std::size_t after = i + m.length;
+      if (after < n && !tokens[after].punct && generic_place_noun(tokens[after].norm)) {
+        mt.last = after + 1;
+        mt.text = text_of(i, after + 1);
+        ++m.length;
+      }
       g.mentions.push_back(std::move(mt));
       matched.push_back(m.best);
     }
