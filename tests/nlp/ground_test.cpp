@@ -310,57 +310,60 @@ name = "service_elevator"
   return g;
 }
 
+bool wordnet_installed() {
+  const char* dir = std::getenv("COTTL_WORDNET_DIR");
+  return std::filesystem::exists(
+      std::string(dir != nullptr && *dir != '\0' ? dir : "/usr/share/wordnet") + "/index.noun");
+}
+
+// The propositions the names-only domain finds in an instruction, sorted.
+std::string found(const char* instruction) {
+  return joined(names_only().ground(instruction).propositions());
+}
+
 TEST(ground, a_plural_after_a_preposition_and_an_article_names_the_place) {
-  const grounder& g = names_only();
-  EXPECT_EQ(joined(g.ground("stay near the printers").propositions()), "printer_area");
-  EXPECT_EQ(joined(g.ground("go to the weighbridge and the printers").propositions()),
+  EXPECT_EQ(found("stay near the printers"), "printer_area");
+  EXPECT_EQ(found("go to the weighbridge and the printers"),
             "printer_area weighbridge");
   // the things themselves, not the place
-  EXPECT_EQ(joined(g.ground("pick up the containers").propositions()), "");
-  EXPECT_EQ(joined(g.ground("moving containers").propositions()), "");
+  EXPECT_EQ(found("pick up the containers"), "");
+  EXPECT_EQ(found("moving containers"), "");
 }
 
 TEST(ground, wordnet_synonyms_and_compound_heads_name_places) {
-  const char* dir = std::getenv("COTTL_WORDNET_DIR");
-  if (!std::filesystem::exists(std::string(dir != nullptr && *dir != '\0' ? dir : "/usr/share/wordnet") +
-                               "/index.noun")) {
+  if (!wordnet_installed()) {
     GTEST_SKIP() << "WordNet (Debian's wordnet-base) is not installed; `make` installs it";
   }
-  const grounder& g = names_only();
   // WordNet: waterfall = falls; campsite = campground
-  EXPECT_EQ(joined(g.ground("fly over the falls").propositions()), "waterfall");
-  EXPECT_EQ(joined(g.ground("land at the campground").propositions()), "campsite");
+  EXPECT_EQ(found("fly over the falls"), "waterfall");
+  EXPECT_EQ(found("land at the campground"), "campsite");
   // the first noun of a compound, after an article
-  EXPECT_EQ(joined(g.ground("go back to the camp").propositions()), "campsite");
-  EXPECT_EQ(joined(g.ground("circle the water tower").propositions()), "");
-  EXPECT_EQ(joined(g.ground("camp somewhere else").propositions()), "");
+  EXPECT_EQ(found("go back to the camp"), "campsite");
+  EXPECT_EQ(found("circle the water tower"), "");
+  EXPECT_EQ(found("camp somewhere else"), "");
   // the sense of a thing or place only: "fall" is no synonym, and "falls" alone as a verb
   // after no article stays a verb
-  EXPECT_EQ(joined(g.ground("if it falls over, stop").propositions()), "");
+  EXPECT_EQ(found("if it falls over, stop"), "");
 }
 
 TEST(ground, initials_fused_words_and_spoken_room_numbers_name_places) {
-  const grounder& g = names_only();
-  EXPECT_EQ(joined(g.ground("go to QC").propositions()), "quality_control");
-  EXPECT_EQ(joined(g.ground("stay out of the paintshop").propositions()), "paint_shop");
-  EXPECT_EQ(joined(g.ground("bring it to 310").propositions()), "room_310");
-  EXPECT_EQ(joined(g.ground("the guest in three ten").propositions()), "room_310");
-  EXPECT_EQ(joined(g.ground("room two oh four please").propositions()), "room_204");
-  EXPECT_EQ(joined(g.ground("two hundred and four, then three hundred ten").propositions()),
+  EXPECT_EQ(found("go to QC"), "quality_control");
+  EXPECT_EQ(found("stay out of the paintshop"), "paint_shop");
+  EXPECT_EQ(found("bring it to 310"), "room_310");
+  EXPECT_EQ(found("the guest in three ten"), "room_310");
+  EXPECT_EQ(found("room two oh four please"), "room_204");
+  EXPECT_EQ(found("two hundred and four, then three hundred ten"),
             "room_204 room_310");
   // a number that is no room stays a number
-  EXPECT_EQ(joined(g.ground("wait for two minutes").propositions()), "");
+  EXPECT_EQ(found("wait for two minutes"), "");
 }
 
 TEST(ground, the_head_of_a_name_has_its_wordnet_synonyms) {
-  const char* dir = std::getenv("COTTL_WORDNET_DIR");
-  if (!std::filesystem::exists(std::string(dir != nullptr && *dir != '\0' ? dir : "/usr/share/wordnet") +
-                               "/index.noun")) {
+  if (!wordnet_installed()) {
     GTEST_SKIP() << "WordNet (Debian's wordnet-base) is not installed; `make` installs it";
   }
-  const grounder& g = names_only();
   // elevator = lift; "lift" is a verb too, so only after an article or a preposition
-  EXPECT_EQ(joined(g.ground("go up in the lift").propositions()), "service_elevator");
-  EXPECT_EQ(joined(g.ground("go there via lift").propositions()), "service_elevator");
-  EXPECT_EQ(joined(g.ground("lift the box").propositions()), "");
+  EXPECT_EQ(found("go up in the lift"), "service_elevator");
+  EXPECT_EQ(found("go there via lift"), "service_elevator");
+  EXPECT_EQ(found("lift the box"), "");
 }
