@@ -38,57 +38,59 @@ std::string wordnet_dir() {
   return env != nullptr && *env != '\0' ? env : COTTL_WORDNET_DIR;
 }
 
-word_set load_words() {
-  word_set words;
+// The noun index: lemma -> the byte offsets of its first two senses in data.noun.
+using noun_index = std::unordered_map<std::string, std::vector<long>, word_hash, std::equal_to<>>;
+
+// What is read of WordNet, each file once: every word, the nouns with their senses, the verbs.
+struct wordnet {
+  word_set words;  ///< one-word lemmas and irregular forms of every part of speech
+  noun_index nouns;
+  word_set verbs;
+};
+
+// The offsets of the first two senses on an index.noun line:
+// lemma pos synset_cnt p_cnt [ptr_symbol...] sense_cnt tagsense_cnt synset_offset...
+std::vector<long> first_senses(std::string_view line) {
+  std::vector<std::string_view> f;
+  while (!line.empty()) {
+    const std::size_t sp = line.find(' ');
+    if (sp != 0) f.push_back(line.substr(0, sp));
+    if (sp == std::string_view::npos) break;
+    line.remove_prefix(sp + 1);
+  }
+  std::vector<long> offsets;
+  if (f.size() < 4) return offsets;
+  const std::size_t pointers = static_cast<std::size_t>(std::atoi(std::string(f[3]).c_str()));
+  for (std::size_t k = 4 + pointers + 2; k < f.size() && offsets.size() < 2; ++k) {
+    offsets.push_back(std::atol(std::string(f[k]).c_str()));
+  }
+  return offsets;
+}
+
+wordnet load_wordnet() {
+  wordnet wn;
   const std::string dir = wordnet_dir();
   for (const char* file : {"index.noun", "index.verb", "index.adj", "index.adv", "noun.exc",
                            "verb.exc", "adj.exc", "adv.exc"}) {
+    const std::string_view name = file;
     std::ifstream in(dir + "/" + file);
     std::string line;
     while (std::getline(in, line)) {
       // License header lines start with spaces; each entry starts with its lemma.
       if (line.empty() || line[0] == ' ') continue;
-      const std::size_t end = line.find(' ');
-      std::string w = line.substr(0, end);
+      std::string w = line.substr(0, line.find(' '));
+      if (name == "index.noun") wn.nouns.emplace(w, first_senses(line));
+      if (name == "index.verb") wn.verbs.insert(w);
       if (w.find('_') != std::string::npos || w.find('-') != std::string::npos) continue;
-      words.insert(std::move(w));
+      wn.words.insert(std::move(w));
     }
   }
-  return words;
+  return wn;
 }
 
-// The noun index: lemma -> the byte offsets of its first two senses in data.noun.
-using noun_index = std::unordered_map<std::string, std::vector<long>, word_hash, std::equal_to<>>;
-
-noun_index load_nouns() {
-  noun_index nouns;
-  std::ifstream in(wordnet_dir() + "/index.noun");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == ' ') continue;
-    // lemma pos synset_cnt p_cnt [ptr_symbol...] sense_cnt tagsense_cnt synset_offset...
-    std::vector<std::string_view> f;
-    std::string_view rest = line;
-    while (!rest.empty()) {
-      const std::size_t sp = rest.find(' ');
-      if (sp != 0) f.push_back(rest.substr(0, sp));
-      if (sp == std::string_view::npos) break;
-      rest.remove_prefix(sp + 1);
-    }
-    if (f.size() < 4) continue;
-    const std::size_t pointers = static_cast<std::size_t>(std::atoi(std::string(f[3]).c_str()));
-    std::vector<long> offsets;
-    for (std::size_t k = 4 + pointers + 2; k < f.size() && offsets.size() < 2; ++k) {
-      offsets.push_back(std::atol(std::string(f[k]).c_str()));
-    }
-    nouns.emplace(std::string(f[0]), std::move(offsets));
-  }
-  return nouns;
-}
-
-const noun_index& nouns() {
-  static const noun_index index = load_nouns();
-  return index;
+const wordnet& loaded() {
+  static const wordnet wn = load_wordnet();
+  return wn;
 }
 
 bool plain_word(std::string_view w) {
@@ -101,25 +103,14 @@ bool plain_word(std::string_view w) {
 
 }  // namespace
 
-bool is_english_noun(std::string_view lemma) { return nouns().contains(lemma); }
+bool is_english_noun(std::string_view lemma) { return loaded().nouns.contains(lemma); }
 
-bool is_english_verb(std::string_view lemma) {
-  static const word_set verbs = [] {
-    word_set out;
-    std::ifstream in(wordnet_dir() + "/index.verb");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (!line.empty() && line[0] != ' ') out.insert(line.substr(0, line.find(' ')));
-    }
-    return out;
-  }();
-  return verbs.contains(lemma);
-}
+bool is_english_verb(std::string_view lemma) { return loaded().verbs.contains(lemma); }
 
 std::vector<std::string> place_synonyms(std::string_view lemma) {
   std::vector<std::string> out;
-  const auto it = nouns().find(lemma);
-  if (it == nouns().end()) return out;
+  const auto it = loaded().nouns.find(lemma);
+  if (it == loaded().nouns.end()) return out;
   static std::mutex data_mutex;
   const std::lock_guard lock(data_mutex);
   static std::ifstream data(wordnet_dir() + "/data.noun");
@@ -150,9 +141,6 @@ std::vector<std::string> place_synonyms(std::string_view lemma) {
   return out;
 }
 
-bool is_english_word(std::string_view w) {
-  static const word_set words = load_words();
-  return words.contains(w);
-}
+bool is_english_word(std::string_view w) { return loaded().words.contains(w); }
 
 }  // namespace cottl::nlp::detail

@@ -203,6 +203,27 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
          before == "and" || before == "or";
 }
 
+// Whether a derived entry (a word of a longer name, a synonym, a compound's first noun) names
+// its place at token i.
+bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::size_t i) {
+  const token& t = tokens[i];
+  if (!e.context.empty()) {
+    // Read after an article ("the camp" of "campsite"), it is not the first noun of a compound
+    // itself ("the water tower").
+    return !(i + 1 < tokens.size() && !tokens[i + 1].punct &&
+             !detail::function_word(tokens[i + 1].lemma) &&
+             detail::is_english_noun(tokens[i + 1].lemma));
+  }
+  // A lone word in the plural names things ("moving containers" in a port whose place is
+  // "container terminal"), an inflected one a verb ("dad is cooking" with a "cooking area") —
+  // unless the entry writes it so ("falls") or it stands where one goes ("near the printers",
+  // "to packing").
+  const std::string& written = t.norm;
+  const bool inflected = written != t.lemma && written != e.phrase &&
+                         (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"));
+  return !inflected || (!written.ends_with("ed") && located_after(tokens, i));
+}
+
 bool generic_place_noun(std::string_view w) {
   return w == "area" || w == "zone" || w == "store" || w == "section" || w == "building" ||
          w == "site" || w == "facility" || w == "space" || w == "region" || w == "corner" ||
@@ -344,13 +365,8 @@ grounding grounder::ground(std::string_view instruction) const {
 
   std::vector<bool> used(n, false);
   std::vector<const entry*> matched;  // the entry of each mention
-  std::size_t i = 0;
-  while (i < n) {
-    if (tokens[i].punct) {
-      ++i;
-      continue;
-    }
-    auto best_at = [&](const std::size_t i) {
+  // The best entry that matches at token i.
+  auto best_at = [&](const std::size_t i) {
     match m;
     auto consider = [&](std::uint32_t key) {
       for (const std::uint32_t ei : lex.by_first[key]) {
@@ -362,26 +378,7 @@ grounding grounder::ground(std::string_view instruction) const {
         }
         if (j != e.body.size()) continue;
         if (!context_holds(e, tokens, cand, i)) continue;
-        // A lone word in the plural names things, not the place ("moving containers" in a
-        // port whose place is "container terminal").
-        // ... and an inflected one a verb: "dad is cooking" with a place "cooking area".
-        // A plural after a preposition and an article is the place by what is there: "near the
-        // printers", "to the elevators" ("pick up the containers" stays a thing).
-        const std::string& written = tokens[i].norm;
-        // (A word written so in the entry, "falls", and one after its article, "the stairs",
-        // are meant as written.)
-        if (e.derived && written != tokens[i].lemma && written != e.phrase && e.context.empty() &&
-            (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed")) &&
-            !((written.ends_with('s') || written.ends_with("ing")) && located_after(tokens, i))) {
-          continue;
-        }
-        // A word read after an article ("the camp" of "campsite") is not the first noun of a
-        // compound itself ("the water tower").
-        if (e.derived && !e.context.empty() && i + 1 < n && !tokens[i + 1].punct &&
-            !detail::function_word(tokens[i + 1].lemma) &&
-            detail::is_english_noun(tokens[i + 1].lemma)) {
-          continue;
-        }
+        if (e.derived && !derived_names_place(e, tokens, i)) continue;
         if (e.derived) score *= 0.9;
         if (m.best == nullptr || better(e, j, score, *m.best, m.length, m.score)) {
           m.best = &e;
@@ -399,7 +396,13 @@ grounding grounder::ground(std::string_view instruction) const {
     if (cand[i].exact != UINT32_MAX) consider(cand[i].exact);
     for (const auto& [k, s] : cand[i].near) consider(k);
     return m;
-    };
+  };
+  std::size_t i = 0;
+  while (i < n) {
+    if (tokens[i].punct) {
+      ++i;
+      continue;
+    }
     match m = best_at(i);
     // "the spill area" with phrases "the spill" and "spill area": a phrase that starts at the
     // article and ends sooner gives way to the one after it that covers more.

@@ -106,6 +106,28 @@ std::vector<std::string> word_keys(std::string_view text) {
   return out;
 }
 
+// Context patterns of derived phrases: right after an article, or an article or a preposition.
+constexpr std::string_view after_article = "the|a|an|this|that|these|those ...1 ";
+constexpr std::string_view after_article_or_preposition =
+    "the|a|an|this|that|these|those|via|through|by|to|into|at|from|near|past ...1 ";
+
+bool lower_word(std::string_view w) {
+  return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; });
+}
+
+// Derived phrases and the propositions that claim each: a phrase two of them claim is no one's.
+struct claims {
+  explicit claims(std::size_t propositions) : of(propositions) {}
+  std::unordered_map<std::string, std::vector<std::uint32_t>> users;
+  std::vector<std::vector<std::string>> of;  ///< per proposition, in the order claimed
+  void claim(std::uint32_t prop, std::string text) {
+    auto& u = users[text];
+    if (std::find(u.begin(), u.end(), prop) == u.end()) u.push_back(prop);
+    of[prop].push_back(std::move(text));
+  }
+  [[nodiscard]] bool sole(const std::string& text) const { return users.at(text).size() == 1; }
+};
+
 // A number of three digits as people say it: "310" -> "three ten", "three one oh", "three
 // hundred and ten"; "204" -> "two oh four", "two zero four", "two hundred four". (The
 // tokenizer turns the number words into digits again, so these match "three ten" and "3 10".)
@@ -259,21 +281,18 @@ result<phrase_pattern> compile_phrase(std::string_view phrase) {
     // lemma is "live"), so that a slip in it ("livng") is still near a key.
     std::string surface;
     for (const char c : chunk) surface += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    const bool alpha = !surface.empty() && std::all_of(surface.begin(), surface.end(),
-                                                       [](char c) { return c >= 'a' && c <= 'z'; });
     // ("living_room" is two words, each with its written form)
     std::vector<std::string> parts;
     if (keys.size() == 1) {
-      if (alpha) parts.push_back(surface);
+      if (lower_word(surface)) parts.push_back(surface);
     } else {
       for (std::string_view part : split(surface, '_')) parts.emplace_back(part);
     }
     for (std::size_t k = 0; k < keys.size(); ++k) {
       slot_words slot{keys[k]};
       // (only for verb forms: "rooms" and "one" read as "room" and "1" anyway)
-      if (parts.size() == keys.size() && parts[k] != keys[k] && !parts[k].empty() &&
-          (parts[k].ends_with("ing") || parts[k].ends_with("ed")) &&
-          std::all_of(parts[k].begin(), parts[k].end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
+      if (parts.size() == keys.size() && parts[k] != keys[k] && lower_word(parts[k]) &&
+          (parts[k].ends_with("ing") || parts[k].ends_with("ed"))) {
         slot.push_back(parts[k]);
       }
       current.push_back(std::move(slot));
@@ -411,15 +430,15 @@ lexicon::lexicon(const domain& d) {
   }
   // What WordNet adds: the other words for a place ("falls" for "waterfall"), and the first
   // noun of a compound name after an article ("the camp" for "campsite"; the grounder wants no
-  // noun after it: "the water tower" is not the waterfall), where no other proposition uses
-  // them.
+  // noun after it: "the water tower" is not the waterfall); and other ways to say a name: its
+  // initials ("qc" for quality control), its words run together ("paintshop"), a room number
+  // spoken ("three ten", "two oh four"). Each only where no other proposition claims it.
   auto others_use = [&](const std::string& w, std::uint32_t pi) {
     const auto it = word_users.find(w);
     return it != word_users.end() &&
            std::any_of(it->second.begin(), it->second.end(), [&](std::uint32_t q) { return q != pi; });
   };
-  std::unordered_map<std::string, std::vector<std::uint32_t>> synonym_users;
-  std::vector<std::vector<std::string>> synonyms_of(d.propositions.size());
+  claims synonyms(d.propositions.size()), spoken(d.propositions.size());
   std::vector<std::vector<std::string>> parts_of(d.propositions.size());
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
     std::set<std::string> names;
@@ -430,10 +449,7 @@ lexicon::lexicon(const domain& d) {
     }
     for (const std::string& lemma : names) {
       for (const std::string& syn : place_synonyms(lemma)) {
-        if (names.contains(syn)) continue;
-        auto& users_of = synonym_users[syn];
-        if (std::find(users_of.begin(), users_of.end(), pi) == users_of.end()) users_of.push_back(pi);
-        synonyms_of[pi].push_back(syn);
+        if (!names.contains(syn)) synonyms.claim(pi, syn);
       }
       if (lemma.find('_') != std::string::npos || lemma.size() < 7 || !is_english_noun(lemma)) {
         continue;
@@ -446,82 +462,59 @@ lexicon::lexicon(const domain& d) {
         }
       }
     }
-  }
-  // The head noun of a longer name has WordNet's other words too when only this proposition
-  // uses it ("lift" for the service elevator).
-  std::vector<std::set<std::string>> head_of(d.propositions.size());
-  for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
     for (const auto& phrase : plain_phrases[pi]) {
-      if (phrase.size() < 2 || others_use(phrase.back().front(), pi)) continue;
+      // The head noun of a longer name has WordNet's other words too when only this
+      // proposition uses it ("lift" for the service elevator).
       const std::string& head = phrase.back().front();
-      if (function_word(head) || numeric_key(head)) continue;
-      for (const std::string& syn : place_synonyms(head)) {
-        if (syn.find('_') != std::string::npos) continue;
-        auto& users_of = synonym_users[syn];
-        if (std::find(users_of.begin(), users_of.end(), pi) == users_of.end()) users_of.push_back(pi);
-        synonyms_of[pi].push_back(syn);
+      if (phrase.size() >= 2 && !others_use(head, pi) && !function_word(head) && !numeric_key(head)) {
+        for (const std::string& syn : place_synonyms(head)) {
+          if (syn.find('_') == std::string::npos) synonyms.claim(pi, syn);
+        }
       }
-    }
-  }
-  // Other ways to say a name: its initials ("qc" for quality control), its words run together
-  // ("paintshop"), and a room number spoken ("three ten", "two oh four").
-  std::unordered_map<std::string, std::vector<std::uint32_t>> spoken_users;
-  std::vector<std::vector<std::string>> spoken_of(d.propositions.size());
-  auto say = [&](std::uint32_t pi, std::string text) {
-    auto& users_of = spoken_users[text];
-    if (std::find(users_of.begin(), users_of.end(), pi) == users_of.end()) users_of.push_back(pi);
-    spoken_of[pi].push_back(std::move(text));
-  };
-  for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
-    for (const auto& phrase : plain_phrases[pi]) {
       std::string initials, fused;
       bool words_only = phrase.size() >= 2;
       for (const auto& slot : phrase) {
         const std::string& w = slot.back();  // the written form when it differs from the lemma
-        words_only = words_only && !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
-                       return c >= 'a' && c <= 'z';
-                     });
+        words_only = words_only && lower_word(w);
         if (!w.empty()) initials += w[0];
         fused += w;
       }
       if (words_only) {
-        if (!is_english_word(initials) && !function_word(initials)) say(pi, initials);
-        if (phrase.size() == 2) say(pi, fused);
+        if (!is_english_word(initials) && !function_word(initials)) spoken.claim(pi, initials);
+        if (phrase.size() == 2) spoken.claim(pi, fused);
       }
       for (const auto& slot : phrase) {
-        for (std::string& form : spoken_numbers(slot.front())) say(pi, std::move(form));
+        for (std::string& form : spoken_numbers(slot.front())) spoken.claim(pi, std::move(form));
       }
     }
   }
-  for (std::uint32_t pi = 0; pi < spoken_of.size(); ++pi) {
-    for (const std::string& text : spoken_of[pi]) {
-      if (spoken_users[text].size() != 1) continue;
+  for (std::uint32_t pi = 0; pi < spoken.of.size(); ++pi) {
+    for (const std::string& text : spoken.of[pi]) {
+      if (!spoken.sole(text)) continue;
       if (auto compiled = compile_phrase(text); compiled) add(pi, *compiled, text, true);
     }
   }
-  for (std::uint32_t pi = 0; pi < synonyms_of.size(); ++pi) {
-    for (const std::string& syn : synonyms_of[pi]) {
+  for (std::uint32_t pi = 0; pi < synonyms.of.size(); ++pi) {
+    for (const std::string& syn : synonyms.of[pi]) {
       std::string text = syn;
       std::replace(text.begin(), text.end(), '_', ' ');
       const auto words = word_keys(text);
-      if (synonym_users[syn].size() != 1 || words.empty() ||
+      if (!synonyms.sole(syn) || words.empty() ||
           (words.size() == 1 && (function_word(words[0]) || single_words[pi].contains(words[0]))) ||
           std::any_of(words.begin(), words.end(), [&](const std::string& w) { return others_use(w, pi); })) {
         continue;
       }
-      // (a word that is also a verb names the place after an article: "the falls", not "it
-      // falls")
+      // (a word that is also a verb names the place after an article or a preposition: "the
+      // falls", "via lift", not "it falls")
       const bool verb = words.size() == 1 && is_english_verb(words[0]);
-      if (auto compiled = compile_phrase(
-              verb ? "the|a|an|this|that|these|those|via|through|by|to|into|at|from|near|past ...1 " + text
-                   : text);
+      if (auto compiled = compile_phrase(verb ? std::string(after_article_or_preposition) + text : text);
           compiled) {
         add(pi, *compiled, text, true);
       }
     }
     for (const std::string& head : parts_of[pi]) {
-      if (others_use(head, pi) || synonym_users.contains(head)) continue;
-      if (auto compiled = compile_phrase("the|a|an|this|that|these|those ...1 " + head); compiled) {
+      if (others_use(head, pi) || synonyms.users.contains(head)) continue;
+      if (auto compiled = compile_phrase(std::string(after_article) + head); compiled) {
         add(pi, *compiled, head, true);
       }
     }
@@ -539,8 +532,7 @@ lexicon::lexicon(const domain& d) {
   }
   for (std::uint32_t k = 0; k < keys.size(); ++k) {
     const std::string& key = keys[k];
-    const bool alpha = std::all_of(key.begin(), key.end(), [](char c) { return c >= 'a' && c <= 'z'; });
-    if (alpha && key.size() >= 5 && !function_word(key)) fuzzy_keys.push_back(k);
+    if (lower_word(key) && key.size() >= 5 && !function_word(key)) fuzzy_keys.push_back(k);
   }
 }
 

@@ -4,14 +4,14 @@
 
 namespace cottl::nlp::detail {
 
-// Pronouns for the place named last: "through it", "past it" (a waypoint), "stay there",
-// "remain here", "stay put", "never leave it" (where one already is).
 namespace {
 
 bool sentence_mark(std::string_view w) { return w == "." || w == "!" || w == "?" || w == ";"; }
 
 }  // namespace
 
+// Pronouns for the place named last: "through it", "past it" (a waypoint), "stay there",
+// "remain here", "stay put", "never leave it" (where one already is).
 void resolve_pronouns(grounding& g) {
   auto& ms = g.mentions;
   // a negator among the three words before the verb at i - 1 ("do not go there")
@@ -21,7 +21,22 @@ void resolve_pronouns(grounding& g) {
     }
     return false;
   };
-  auto refers = [&g, &ms, &negated_before](std::size_t i) {
+  // A place named after token i that is not avoided ("wait there, without ever passing X"
+  // names none).
+  auto goal_after = [&g, &ms](std::size_t i) {
+    return std::any_of(ms.begin(), ms.end(), [&](const mention& m) {
+      if (m.first <= i) return false;
+      for (std::size_t k = m.first; k-- > i + 1 && k + 6 > m.first;) {
+        const std::string_view w = g.tokens[k].norm;
+        if (detail::is_negator(w) || w == "t" || w == "away" || w == "clear" ||
+            detail::lookup_verb(g.tokens[k]).kind == detail::verb_kind::avoid) {
+          return false;
+        }
+      }
+      return true;
+    });
+  };
+  auto refers = [&g, &ms, &negated_before, &goal_after](std::size_t i) {
     const std::string_view w = g.tokens[i].norm;
     const std::string_view prev = g.tokens[i - 1].norm;
     if (w == "it" && detail::is_path_preposition(prev)) return true;
@@ -71,21 +86,9 @@ void resolve_pronouns(grounding& g) {
                            g.tokens[i + 1].norm == "indefinitely" ||
                            (g.tokens[i + 1].norm == "until" && i + 2 < g.tokens.size() &&
                             g.tokens[i + 2].norm == "further"));
-    // (…and "wait there" with no place named after it: the plan ends there.)
-    // (a place avoided after it does not count: "wait there, without ever passing X")
-    const bool last_place = std::none_of(ms.begin(), ms.end(), [&](const mention& m) {
-      if (m.first <= i) return false;
-      for (std::size_t k = m.first; k-- > i + 1 && k + 6 > m.first;) {
-        if (detail::is_negator(g.tokens[k].norm) || g.tokens[k].norm == "t" ||
-            g.tokens[k].norm == "away" || g.tokens[k].norm == "clear" ||
-            detail::lookup_verb(g.tokens[k]).kind == detail::verb_kind::avoid) {
-          return false;
-        }
-      }
-      return true;
-    });
+    // (…and "wait there" with no place to go named after it: the plan ends there.)
     if (v.kind == detail::verb_kind::maintain &&
-        (std::string_view(v.lemma) != "wait" || for_good || last_place)) {
+        (std::string_view(v.lemma) != "wait" || for_good || !goal_after(i))) {
       return w == "there" || w == "here" || w == "put";
     }
     // "stay docked there", "remain parked here"

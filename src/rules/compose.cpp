@@ -58,6 +58,12 @@ bool has_frame(const nlp::labelling& l, std::initializer_list<std::string_view> 
 
 std::string spot(formula f) { return ltl::to_string(f); }
 
+// Whether clause c gives some place a role.
+bool names_something(const nlp::labelling& l, std::size_t c) {
+  return std::any_of(l.roles.begin(), l.roles.end(),
+                     [c](const nlp::role_label& r) { return r.clause == c; });
+}
+
 // The clause order: text order, then "after" clauses moved before the clause they follow,
 // an opening "before" clause moved after the next one, and a "... first" clause to the front.
 std::vector<std::size_t> clause_order(const nlp::labelling& l) {
@@ -74,11 +80,9 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
       // (the clause it follows is the last one before it that names something: "go to A, but
       // only after B" has an empty "but only" between them)
       std::size_t before = c - 1;
-      auto names = [&l](std::size_t k) {
-        return std::any_of(l.roles.begin(), l.roles.end(),
-                           [k](const nlp::role_label& r) { return r.clause == k; });
-      };
-      while (before > 0 && !names(before) && l.clauses[before].link == nlp::link::but) --before;
+      while (before > 0 && !names_something(l, before) && l.clauses[before].link == nlp::link::but) {
+        --before;
+      }
       const std::size_t pc = pos(c), pp = pos(before);
       if (pc > pp) {
         order.erase(order.begin() + static_cast<long>(pc));
@@ -161,10 +165,7 @@ bool restates_condition(const nlp::labelling& l, std::size_t c) {
 // each X") and names something, or npos.
 std::size_t response_clause(const nlp::labelling& l) {
   for (std::size_t c = 0; c < l.clauses.size(); ++c) {
-    if (l.clauses[c].link != nlp::link::whenever) continue;
-    const bool names = std::any_of(l.roles.begin(), l.roles.end(),
-                                   [c](const nlp::role_label& r) { return r.clause == c; });
-    if (names) return c;
+    if (l.clauses[c].link == nlp::link::whenever && names_something(l, c)) return c;
   }
   return std::string::npos;
 }
