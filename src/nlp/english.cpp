@@ -7,6 +7,8 @@
 #include "english.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -38,8 +40,10 @@ std::string wordnet_dir() {
   return env != nullptr && *env != '\0' ? env : COTTL_WORDNET_DIR;
 }
 
-// The noun index: lemma -> the byte offsets of its first two senses in data.noun.
-using noun_index = std::unordered_map<std::string, std::vector<long>, word_hash, std::equal_to<>>;
+// The noun index: lemma -> the byte offsets of its first two senses in data.noun (0: none;
+// data.noun starts with its licence, so no synset is at offset 0).
+using senses = std::array<long, 2>;
+using noun_index = std::unordered_map<std::string, senses, word_hash, std::equal_to<>>;
 
 // What is read of WordNet, each file once: every word, the nouns with their senses, the verbs.
 struct wordnet {
@@ -50,25 +54,29 @@ struct wordnet {
 
 // The offsets of the first two senses on an index.noun line:
 // lemma pos synset_cnt p_cnt [ptr_symbol...] sense_cnt tagsense_cnt synset_offset...
-std::vector<long> first_senses(std::string_view line) {
-  std::vector<std::string_view> f;
-  while (!line.empty()) {
+senses first_senses(std::string_view line) {
+  senses offsets{0, 0};
+  std::size_t field = 0, pointers = 0, n = 0;
+  while (!line.empty() && n < offsets.size()) {
     const std::size_t sp = line.find(' ');
-    if (sp != 0) f.push_back(line.substr(0, sp));
+    const std::string_view f = line.substr(0, sp);
+    if (!f.empty()) {
+      if (field == 3) std::from_chars(f.data(), f.data() + f.size(), pointers);
+      if (field >= 4 + pointers + 2) std::from_chars(f.data(), f.data() + f.size(), offsets[n++]);
+      ++field;
+    }
     if (sp == std::string_view::npos) break;
     line.remove_prefix(sp + 1);
-  }
-  std::vector<long> offsets;
-  if (f.size() < 4) return offsets;
-  const std::size_t pointers = static_cast<std::size_t>(std::atoi(std::string(f[3]).c_str()));
-  for (std::size_t k = 4 + pointers + 2; k < f.size() && offsets.size() < 2; ++k) {
-    offsets.push_back(std::atol(std::string(f[k]).c_str()));
   }
   return offsets;
 }
 
 wordnet load_wordnet() {
   wordnet wn;
+  // (sized for WordNet 3.0 up front: about 150,000 words, 118,000 nouns, 11,500 verbs)
+  wn.words.reserve(160'000);
+  wn.nouns.reserve(120'000);
+  wn.verbs.reserve(12'000);
   const std::string dir = wordnet_dir();
   for (const char* file : {"index.noun", "index.verb", "index.adj", "index.adv", "noun.exc",
                            "verb.exc", "adj.exc", "adv.exc"}) {
@@ -115,6 +123,7 @@ std::vector<std::string> place_synonyms(std::string_view lemma) {
   const std::lock_guard lock(data_mutex);
   static std::ifstream data(wordnet_dir() + "/data.noun");
   for (const long offset : it->second) {
+    if (offset == 0) continue;
     data.clear();
     data.seekg(offset);
     std::string line;
