@@ -203,6 +203,11 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
          before == "and" || before == "or";
 }
 
+bool coordinator(const token& t) {
+  return t.norm == "and" || t.norm == "or" || t.norm == "," || t.norm == "/" || t.norm == "&" ||
+         t.norm == "nor";
+}
+
 // Whether a derived entry (a word of a longer name, a synonym, a compound's first noun) names
 // its place at token i.
 bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::size_t i) {
@@ -219,20 +224,35 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   // unless the entry writes it so ("falls") or it stands where one goes ("near the printers",
   // "to packing").
   const std::string& written = t.norm;
+  const bool opens_command = i == 0 || tokens[i - 1].punct || tokens[i - 1].norm == "and" ||
+                             tokens[i - 1].norm == "then" || tokens[i - 1].norm == "please";
+  const std::string_view next = i + 1 < tokens.size() ? std::string_view(tokens[i + 1].norm) : "";
+  // A word that opens a command and takes a verb's particle is the verb: "hold position" with
+  // a "cargo hold", "park there" with a "car park", "dock at the pier".
+  if (e.body.size() == 1 && opens_command && written == t.lemma &&
+      detail::is_english_verb(t.lemma) &&
+      (next == "position" || next == "station" || next == "steady" || next == "still" ||
+       next == "there" || next == "here" || next == "at" || next == "in" || next == "on" ||
+       next == "over" || next == "up" || next == "off" || next == "back" || next == "tight")) {
+    return false;
+  }
   const bool inflected = written != t.lemma && written != e.phrase &&
                          (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"));
-  return !inflected || (!written.ends_with("ed") && located_after(tokens, i));
+  // An item of a list of places stands where one goes: "gym, galley, quarters, cupola", "the
+  // bay, then packing."
+  auto list_item = [&] {
+    std::size_t b = i;
+    if (b > 0 && tokens[b - 1].norm == "the") --b;
+    const bool after_list = b > 0 && (tokens[b - 1].norm == "," || tokens[b - 1].norm == "then");
+    return after_list && (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]));
+  };
+  return !inflected || (!written.ends_with("ed") && (located_after(tokens, i) || list_item()));
 }
 
 bool generic_place_noun(std::string_view w) {
   return w == "area" || w == "zone" || w == "store" || w == "section" || w == "building" ||
          w == "site" || w == "facility" || w == "space" || w == "region" || w == "corner" ||
          w == "location" || w == "spot";
-}
-
-bool coordinator(const token& t) {
-  return t.norm == "and" || t.norm == "or" || t.norm == "," || t.norm == "/" || t.norm == "&" ||
-         t.norm == "nor";
 }
 
 bool same_slots(const std::vector<std::vector<std::uint32_t>>& a, std::size_t a_from,

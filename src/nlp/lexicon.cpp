@@ -165,6 +165,24 @@ std::vector<std::string> spoken_numbers(std::string_view key) {
   return out;
 }
 
+// A numbered name said with an ordinal: "table 3" -> "3rd table", "gate 12" -> "12th gate".
+std::string ordinal_form(const std::vector<slot_words>& phrase) {
+  const std::string& last = phrase.back().front();
+  if (phrase.size() < 2 || last.size() > 2 ||
+      !std::all_of(last.begin(), last.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    return {};
+  }
+  const int n = std::stoi(last);
+  if (n == 0) return {};
+  // ("11th" to "13th" are the exceptions to "1st", "2nd", "3rd")
+  static const std::array<std::string_view, 4> suffixes = {"th", "st", "nd", "rd"};
+  const int unit = n % 10;
+  const bool teen = n % 100 / 10 == 1;
+  std::string out = last + std::string(suffixes[!teen && unit <= 3 ? unit : 0]);
+  for (std::size_t k = 0; k + 1 < phrase.size(); ++k) out += " " + phrase[k].front();
+  return out;
+}
+
 }  // namespace
 
 std::string match_key(std::string_view lemma) {
@@ -432,7 +450,8 @@ lexicon::lexicon(const domain& d) {
   // noun of a compound name after an article ("the camp" for "campsite"; the grounder wants no
   // noun after it: "the water tower" is not the waterfall); and other ways to say a name: its
   // initials ("qc" for quality control), its words run together ("paintshop"), a room number
-  // spoken ("three ten", "two oh four"). Each only where no other proposition claims it.
+  // spoken ("three ten", "two oh four"), a numbered name with an ordinal ("the third table").
+  // Each only where no other proposition claims it.
   auto others_use = [&](const std::string& w, std::uint32_t pi) {
     const auto it = word_users.find(w);
     return it != word_users.end() &&
@@ -486,6 +505,8 @@ lexicon::lexicon(const domain& d) {
       for (const auto& slot : phrase) {
         for (std::string& form : spoken_numbers(slot.front())) spoken.claim(pi, std::move(form));
       }
+      if (std::string ordinal = ordinal_form(phrase); !ordinal.empty())
+        spoken.claim(pi, std::move(ordinal));
     }
   }
   for (std::uint32_t pi = 0; pi < spoken.of.size(); ++pi) {

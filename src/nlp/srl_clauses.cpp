@@ -133,15 +133,19 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
         if (i > current.first && r.negator(i - 1) && r.mention(i - 1) < 0) continue;
         // A list comma ("X, Y and Z", "X, the Y or the Z") keeps the clause; a comma before
         // the subject of a new clause ("…, radiology must not be entered") does not.
+        // (also after "and" or "but": "…, and the medical bay must be avoided")
+        auto subject_at = [&](std::size_t k) {
+          while (r.is(k, "the") || r.is(k, "a") || r.is(k, "an")) ++k;
+          if (r.mention(k) < 0) return false;
+          const std::size_t end = mentions[static_cast<std::size_t>(r.mention(k))].last;
+          return is_copula(r.word(end)) || is_modal(r.word(end));
+        };
         std::size_t after = i + 1;
         while (r.is(after, "the") || r.is(after, "a") || r.is(after, "an")) ++after;
-        bool subject = false;
-        if (r.mention(after) >= 0) {
-          const std::size_t end = mentions[static_cast<std::size_t>(r.mention(after))].last;
-          subject = is_copula(r.word(end)) || is_modal(r.word(end));
-        }
+        const bool subject =
+            subject_at(i + 1) || ((r.is(i + 1, "and") || r.is(i + 1, "but")) && subject_at(i + 2));
         if ((r.mention(after) >= 0 && !subject) || aside[std::min(i + 1, n - 1)] ||
-            ((r.is(i + 1, "and") || r.is(i + 1, "or")) &&
+            (!subject && (r.is(i + 1, "and") || r.is(i + 1, "or")) &&
              (r.mention(i + 2) >= 0 || aside[std::min(i + 2, n - 1)] ||
               ((r.is(i + 2, "the") || r.is(i + 2, "a")) && r.mention(i + 3) >= 0 &&
                r.mention(i - 1) >= 0)))) {
@@ -362,6 +366,16 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
              r.is(k, "appreciate") || r.is(k, "mind");
   }
 
+  // A choice left open before "is fine": "any order", "either", "or", "whichever", "any one of".
+  auto free_choice = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to; ++k) {
+      if (r.is(k, "either") || r.is(k, "or") || r.is(k, "whichever") || r.is(k, "order") ||
+          (r.is(k, "any") && r.is(k + 1, "one"))) {
+        return true;
+      }
+    }
+    return false;
+  };
   // Clause properties: permission and a trailing "first".
   for (std::size_t c = 0; c < out.clauses.size(); ++c) {
     clause& cl = out.clauses[c];
@@ -375,10 +389,13 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
       const bool request = (w == "can" || w == "could" || w == "would") &&
                            (r.is(i + 1, "you") || (r.is(i - 1, "you") && polite));
       // ("ok", "fine" grant something only as "it's ok to …", "is fine if …"; "go there ok"
-      // is a filler)
-      const bool filler = (w == "ok" || w == "okay" || w == "fine") &&
-                          !(r.is(i + 1, "to") || r.is(i + 1, "if") || r.is(i - 1, "is") ||
-                            r.is(i - 1, "s") || r.is(i - 1, "be"));
+      // is a filler; so is "any order is fine", "either A or B is fine": the choice is free,
+      // the goal is not)
+      const bool grants = w == "ok" || w == "okay" || w == "fine";
+      const bool filler =
+          grants && (!(r.is(i + 1, "to") || r.is(i + 1, "if") || r.is(i - 1, "is") ||
+                       r.is(i - 1, "s") || r.is(i - 1, "be")) ||
+                     (!r.is(i + 1, "to") && !r.is(i + 1, "if") && free_choice(cl.first, i)));
       if (detail::is_permission_word(w) && !request && !filler && !r.is(i + 1, "not") &&
           !r.is(i + 1, "t") &&
           !(i > 0 && (r.negator(i - 1) || r.is(i - 1, "t"))) &&

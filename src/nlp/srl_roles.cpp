@@ -204,6 +204,7 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
       // "X is off limits", "X is closed today", "X are forbidden": X is avoided.
       // "X is never to be used", "X must not be entered", "X should never be visited".
       const std::size_t sl = said_at;
+      bool kept_at = false;
       if ((r.is(sl, "is") || r.is(sl, "are") || r.is(sl, "must") || r.is(sl, "should") ||
            r.is(sl, "may") || r.is(sl, "can") || r.is(sl, "cannot")) &&
           q.last_verb == verb_kind::none && !q.destination_prep) {
@@ -212,9 +213,14 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
             r.is(a, "t")) {
           inner_neg = true;
         }
-        // "X must be avoided", "X is to be avoided", "X has to be skipped"
+        // "X must be avoided", "X is to be avoided", "X has to be skipped"; "X must not be
+        // left" keeps the robot there
         for (std::size_t k = sl + 1; k < sl + 5 && k < cl.last; ++k) {
           if (r.verb(k).kind == verb_kind::avoid && r.is(k - 1, "be")) inner_neg = true;
+          if (inner_neg && r.is(k - 1, "be") &&
+              (r.is(k, "left") || r.is(k, "abandoned") || r.is(k, "exited"))) {
+            kept_at = true;
+          }
         }
       }
       // "X is where you must remain", "X is where you should go": what is said of X follows.
@@ -247,7 +253,9 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
       const bool depart =
           q.depart && !(q.last_verb == verb_kind::depart && q.prep_after_verb);
       const cues after = where_clause ? read_cues(r, m.last, cl.last) : cues{};
-      if (inner_neg) {
+      if (kept_at) {
+        lab.role = role::stay;
+      } else if (inner_neg) {
         lab.role = role::avoid;
       } else if (where_clause && (after.maintain || after.within)) {
         lab.role = role::stay;

@@ -203,6 +203,12 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     number.end = end;
     return;
   }
+  // "prior to X" is "before X".
+  if (norm == "to" && !out.empty() && out.back().norm == "prior") {
+    const std::size_t from = out.back().begin;
+    out.back() = make_word(instruction, from, end, "before");
+    return;
+  }
   while (norm.size() > 1 && norm.back() == '\'') {
     norm.pop_back();
     --end;
@@ -236,6 +242,16 @@ std::vector<token> tokenize(std::string_view instruction) {
           i = end;
           continue;
         }
+      }
+      // "w/o" is "without".
+      std::size_t after_o = 1;
+      if (c == '/' && !out.empty() && out.back().norm == "w" && out.back().end == i && end < n &&
+          (instruction[end] == 'o' || instruction[end] == 'O') &&
+          (end + 1 == n || classify(instruction, end + 1, after_o) != kind::word)) {
+        const std::size_t from = out.back().begin;
+        out.back() = make_word(instruction, from, end + 1, "without");
+        i = end + 1;
+        continue;
       }
       // A run of the same mark ("...", "!!") is one token.
       while (len == 1 && end < n && instruction[end] == c) ++end;

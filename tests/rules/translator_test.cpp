@@ -333,6 +333,63 @@ TEST(rules_translator, new_domain_from_a_file) {
   EXPECT_EQ(right, std::size(harbour_cases));
 }
 
+// A second world given only as names: numbered berths, and words that are also verbs.
+constexpr const char* station_toml = R"toml(
+name = "station"
+syntax = "infix"
+[[proposition]]
+name = "berth_1"
+[[proposition]]
+name = "berth_2"
+[[proposition]]
+name = "berth_3"
+[[proposition]]
+name = "cargo_hold"
+[[proposition]]
+name = "crew_quarters"
+[[proposition]]
+name = "galley"
+[[proposition]]
+name = "sick_bay"
+)toml";
+
+const expectation station_cases[] = {
+    // a numbered name said with an ordinal
+    {"", "dock at the second berth", "F berth_2"},
+    {"", "go to the third berth, then the first berth", "F (berth_3 & F berth_1)"},
+    // a free choice "is fine" is no permission: the goal stays
+    {"", "visit the galley and the sick bay, any order is fine", "F galley & F sick_bay"},
+    {"", "either the galley or the sick bay is fine", "F (galley | sick_bay)"},
+    // "prior to", "w/o"
+    {"", "prior to the galley, stop at the sick bay", "F (sick_bay & F galley)"},
+    {"", "go to the galley w/o passing the sick bay", "!sick_bay U galley"},
+    // "hold" is a verb of staying, and "the hold" a place
+    {"", "hold position in the galley", "G galley"},
+    {"", "go to berth 3 and hold there", "F G berth_3"},
+    {"", "go to the hold", "F cargo_hold"},
+    // passives after ", and": a clause of its own
+    {"", "go to the galley via berth 1, and the sick bay must be avoided at all times",
+     "F (berth_1 & F galley) & G !sick_bay"},
+    {"", "the galley must not be left", "G galley"},
+    // a plural in a list of places
+    {"", "galley, sick bay, quarters, berth 2. in that order.",
+     "F (galley & F (sick_bay & F (crew_quarters & F berth_2)))"},
+};
+
+TEST(rules_translator, new_domain_from_names_alone) {
+  auto d = nlp::parse_domain(station_toml, "station.toml");
+  ASSERT_TRUE(d) << d.error().what();
+  auto t = rules_translator::make(*d);
+  ASSERT_TRUE(t) << t.error().what();
+  for (const expectation& c : station_cases) {
+    auto want = ltl::parse_formula(c.formula, d->parse_options());
+    ASSERT_TRUE(want) << c.formula;
+    const nlp::translation tr = (*t)->translate(c.instruction);
+    EXPECT_TRUE(tr.value.valid() && equivalent(tr.value, *want))
+        << c.instruction << "\n  want " << c.formula << "\n  got  " << tr.text;
+  }
+}
+
 TEST(rules_translator, conventions_are_learned_from_examples) {
   // The same world twice: without examples the natural reading; with examples that write
   // "go to Y, avoiding X" at the goal, the translator adopts that reading.
