@@ -152,4 +152,32 @@ std::vector<std::string> place_synonyms(std::string_view lemma) {
 
 bool is_english_word(std::string_view w) { return loaded().words.contains(w); }
 
+std::vector<std::string> everyday_synonyms(std::string_view lemma) {
+  // Each group: words a speaker uses for the same place in a building or a site.
+  static const std::vector<std::vector<std::string_view>> groups = {
+      {"restroom", "bathroom", "toilet", "washroom", "lavatory", "loo", "wc", "powder_room"},
+      {"entrance", "front_door", "main_door", "entry", "front_entrance", "way_in"},
+      {"exit", "way_out", "exit_door"},
+      {"garage", "parking_garage", "car_park", "parking_lot", "parking_deck", "parking"},
+      {"reception", "front_desk", "reception_desk"},
+      {"information_desk", "info_desk", "help_desk", "information_counter"},
+      {"cafeteria", "canteen", "dining_hall", "mess_hall", "lunchroom", "mess"},
+      {"break_room", "breakroom", "staff_room", "staffroom"},
+      {"stairwell", "stairs", "staircase", "stairway"},
+      {"storeroom", "storage_room", "stockroom", "supply_room", "storage"},
+      {"loading_dock", "loading_bay", "loading_area", "loading_zone"},
+      {"charging_station", "charger", "charging_dock", "charging_point", "charging_pad"},
+      {"infirmary", "sick_bay", "medical_bay", "first_aid_room", "first_aid"},
+      {"bedroom", "bunk_room", "sleeping_quarters", "dormitory", "dorm"},
+  };
+  std::vector<std::string> out;
+  for (const auto& group : groups) {
+    if (std::find(group.begin(), group.end(), lemma) == group.end()) continue;
+    for (const std::string_view w : group) {
+      if (w != lemma) out.emplace_back(w);
+    }
+  }
+  return out;
+}
+
 }  // namespace cottl::nlp::detail

@@ -25,4 +25,9 @@ namespace cottl::nlp::detail {
 /// more only; empty without WordNet.
 [[nodiscard]] std::vector<std::string> place_synonyms(std::string_view lemma);
 
+/// Everyday words for the same kind of room or facility that WordNet files under different
+/// senses: "bathroom" and "loo" for "restroom", "front door" for "entrance", "car park" for
+/// "garage". Words joined by '_'; built in, so the same with or without WordNet.
+[[nodiscard]] std::vector<std::string> everyday_synonyms(std::string_view lemma);
+
 }  // namespace cottl::nlp::detail

@@ -459,8 +459,19 @@ grounding grounder::ground(std::string_view instruction) const {
       mt.phrase = m.best->phrase;
       // "the raw materials store", "the pool area": a generic place noun after the name
       // belongs to the mention (so lists and choices read on past it).
+      // So does the head word of another place's name after a modifier of this one's: "the
+      // host station" is the host stand, not the host stand and the dish station.
       const std::size_t after = i + m.length;
-      if (after < n && !tokens[after].punct && generic_place_noun(tokens[after].norm)) {
+      const auto joins = [&] {
+        if (after >= n || tokens[after].punct) return false;
+        if (generic_place_noun(tokens[after].norm)) return true;
+        if (m.best->lone_word != detail::entry::lone::modifier) return false;
+        const match next = best_at(after);
+        return next.best != nullptr && next.length == 1 && next.tied.empty() &&
+               next.best->lone_word == detail::entry::lone::head &&
+               next.best->proposition != m.best->proposition;
+      };
+      if (joins()) {
         mt.last = after + 1;
         mt.text = text_of(i, after + 1);
         ++m.length;

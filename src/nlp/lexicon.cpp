@@ -444,12 +444,18 @@ lexicon::lexicon(const domain& d) {
       phrase_pattern p;
       p.body.push_back(slot_words{w});
       add(pi, p, w, true);
+      const bool ends_one =
+          std::any_of(plain_phrases[pi].begin(), plain_phrases[pi].end(), [&](const auto& phrase) {
+            return std::find(phrase.back().begin(), phrase.back().end(), w) != phrase.back().end();
+          });
+      entries.back().lone_word = ends_one ? entry::lone::head : entry::lone::modifier;
     }
   }
   // What WordNet adds: the other words for a place ("falls" for "waterfall"), and the first
   // noun of a compound name after an article ("the camp" for "campsite"; the grounder wants no
   // noun after it: "the water tower" is not the waterfall); and other ways to say a name: its
-  // initials ("qc" for quality control), its words run together ("paintshop"), a room number
+  // initials ("qc" for quality control), its words run together ("paintshop"), a long word
+  // clipped ("med bay", "info desk"), a room number
   // spoken ("three ten", "two oh four"), a numbered name with an ordinal ("the third table").
   // Each only where no other proposition claims it.
   auto others_use = [&](const std::string& w, std::uint32_t pi) {
@@ -467,8 +473,10 @@ lexicon::lexicon(const domain& d) {
       names.insert(lemma);
     }
     for (const std::string& lemma : names) {
-      for (const std::string& syn : place_synonyms(lemma)) {
-        if (!names.contains(syn)) synonyms.claim(pi, syn);
+      for (const auto& words : {place_synonyms(lemma), everyday_synonyms(lemma)}) {
+        for (const std::string& syn : words) {
+          if (!names.contains(syn)) synonyms.claim(pi, syn);
+        }
       }
       if (lemma.find('_') != std::string::npos || lemma.size() < 7 || !is_english_noun(lemma)) {
         continue;
@@ -486,8 +494,10 @@ lexicon::lexicon(const domain& d) {
       // proposition uses it ("lift" for the service elevator).
       const std::string& head = phrase.back().front();
       if (phrase.size() >= 2 && !others_use(head, pi) && !function_word(head) && !numeric_key(head)) {
-        for (const std::string& syn : place_synonyms(head)) {
-          if (syn.find('_') == std::string::npos) synonyms.claim(pi, syn);
+        for (const auto& words : {place_synonyms(head), everyday_synonyms(head)}) {
+          for (const std::string& syn : words) {
+            if (syn.find('_') == std::string::npos) synonyms.claim(pi, syn);
+          }
         }
       }
       std::string initials, fused;
@@ -501,6 +511,23 @@ lexicon::lexicon(const domain& d) {
       if (words_only) {
         if (!is_english_word(initials) && !function_word(initials)) spoken.claim(pi, initials);
         if (phrase.size() == 2) spoken.claim(pi, fused);
+        // A long word of the name clipped to its first three to five letters, the rest as
+        // written: "med bay" and "medbay" for "medical bay", "info desk".
+        for (std::size_t k = 0; k < phrase.size(); ++k) {
+          const std::string& w = phrase[k].back();
+          for (std::size_t len = 3; len <= 5 && len + 2 <= w.size() && w.size() >= 6; ++len) {
+            const std::string clipped = w.substr(0, len);
+            if (function_word(clipped)) continue;
+            std::string spaced;
+            for (std::size_t j = 0; j < phrase.size(); ++j) {
+              spaced += (j == 0 ? "" : " ") + (j == k ? clipped : phrase[j].back());
+            }
+            spoken.claim(pi, spaced);
+            if (phrase.size() == 2) {
+              spoken.claim(pi, k == 0 ? clipped + phrase[1].back() : phrase[0].back() + clipped);
+            }
+          }
+        }
       }
       for (const auto& slot : phrase) {
         for (std::string& form : spoken_numbers(slot.front())) spoken.claim(pi, std::move(form));

@@ -61,6 +61,9 @@ struct entry {
   std::string phrase;
   std::size_t window = context_window;
   bool derived = false;  ///< a lone distinctive word taken from a longer phrase
+  /// A lone word that ends its phrase ("station" of "dish station"), or only modifies
+  /// ("host" of "host stand").
+  enum class lone { none, head, modifier } lone_word = lone::none;
 };
 
 /// A domain's phrases, compiled for matching. Immutable after construction.

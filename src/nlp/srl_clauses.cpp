@@ -114,6 +114,23 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
         current.sentence = true;
         continue;
       }
+      // "Watch order: …", "Task:", "Step 2:", "Daily plan:": a heading says what kind of
+      // text follows, and its words ("watch") are no verb of it. ("Sequence:" and "Over and
+      // over:" say how it is done, and stay.)
+      if (w == ":" && i > current.first && i <= current.first + 3) {
+        const std::string_view h = r.word(i - 1);
+        const bool numbered = i >= current.first + 2 && r.is(i - 2, "step") && !h.empty() &&
+                              h[0] >= '0' && h[0] <= '9';
+        const bool heading = numbered || h == "order" || h == "orders" || h == "plan" ||
+                             h == "task" || h == "tasks" || h == "job" || h == "note" ||
+                             h == "reminder" || h == "mission" || h == "instruction" ||
+                             h == "instructions" || h == "request" || h == "update" ||
+                             h == "message" || h == "memo";
+        if (heading && r.mention(i - 1) < 0) {
+          current.first = i + 1;
+          continue;
+        }
+      }
       if (w == ",") {
         // "under no circumstances, go …", "whatever you do, never …": the adverbial belongs to
         // the command after the comma.

@@ -49,13 +49,16 @@ class reader {
     }
     // "stop by X", "swing past X", "pop into X": a visit (but "never stop visiting" is not).
     const std::string_view w = g_.tokens[i].norm;
-    if (w == "stop" || w == "swing" || w == "pop" || w == "stopping" || w == "swinging") {
-      const std::string_view nx = i + 1 < size() ? std::string_view(g_.tokens[i + 1].norm) : "";
-      if (nx == "by" || nx == "at" || nx == "in" || nx == "into" || nx == "over" ||
-          nx == "past" || nx == "off") {
-        static const detail::verb_entry visit{verb_kind::motion, "stop", "reach-51.8"};
-        return visit;
-      }
+    // "report to X", "report back to X": going there.
+    const std::string_view nx = i + 1 < size() ? std::string_view(g_.tokens[i + 1].norm) : "";
+    if ((w == "stop" || w == "swing" || w == "pop" || w == "stopping" || w == "swinging") &&
+        visit_particle(nx)) {
+      static const detail::verb_entry visit{verb_kind::motion, "stop", "reach-51.8"};
+      return visit;
+    }
+    if ((w == "report" || w == "reporting") && (nx == "to" || nx == "back")) {
+      static const detail::verb_entry go{verb_kind::motion, "report", "reach-51.8"};
+      return go;
     }
     return detail::lookup_verb(g_.tokens[i]);
   }
@@ -68,8 +71,9 @@ class reader {
                       word(i + 1) == "need" || word(i + 1) == "rush" || word(i + 1) == "problem")) {
       return false;
     }
-    // "never stop visiting X", "without ceasing": the negation cancels the stopping.
-    if (is_stop_word(word(i + 1)) || (w == "t" && is_stop_word(word(i + 1)))) return false;
+    // "never stop visiting X", "without ceasing": the negation cancels the stopping (but
+    // "don't stop at X" forbids a visit).
+    if (is_stop_word(word(i + 1)) && !visit_particle(word(i + 2))) return false;
     if (detail::is_negator(w)) return true;
     if (w == "t" && i > 0) {
       static const std::array<std::string_view, 12> stems = {
@@ -87,6 +91,11 @@ class reader {
     return false;
   }
   [[nodiscard]] bool is(std::size_t i, std::string_view w) const { return word(i) == w; }
+  // The particle of a visit: "stop by", "swing past", "pop into".
+  [[nodiscard]] static bool visit_particle(std::string_view w) {
+    return w == "by" || w == "at" || w == "in" || w == "into" || w == "over" || w == "past" ||
+           w == "off";
+  }
   // "through", "via", …, and "though" right after a verb of motion ("going though the green
   // room"): a conjunction never follows its verb directly, so that is a misspelt "through".
   [[nodiscard]] bool path_preposition(std::size_t i) const {

@@ -108,6 +108,13 @@ void resolve_pronouns(grounding& g) {
          prev == "inside" || prev == "by" || prev == "around" || prev == "about")) {
       return true;
     }
+    // "stay out there", "remain up there", "wait down here"
+    if ((w == "there" || w == "here") && i >= 2 &&
+        (prev == "out" || prev == "up" || prev == "down" || prev == "back") &&
+        (is_staying_word(g.tokens[i - 2].norm) ||
+         detail::lookup_verb(g.tokens[i - 2]).kind == detail::verb_kind::maintain)) {
+      return true;
+    }
     if (v.kind == detail::verb_kind::depart && (w == "it" || w == "there" || w == "here")) {
       if (negated_before(i)) return true;
     }

@@ -266,8 +266,11 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
                            (q.source && !q.source_closed && q.last_verb == verb_kind::motion))) {
         // ("don't move from there", "never go away from X": stay)
         lab.role = role::stay;
-      } else if (depart && !q.avoid && whole.last_verb == verb_kind::none &&
-                 (whole.avoid || elided_avoid(c))) {
+      } else if (depart && !q.avoid &&
+                 ((whole.last_verb == verb_kind::none && (whole.avoid || elided_avoid(c))) ||
+                  (prev != nullptr && prev->role == role::avoid && q.last_verb == verb_kind::none &&
+                   (r.is(window, "and") || r.is(window, "or") || r.is(window, ","))))) {
+        // ("stay off A and out of B": the avoiding verb is understood)
         lab.role = role::avoid;  // "stay out of A at all times, and out of B until …"
       } else if (depart) {
         lab.role = left_alone ? role::avoid : role::source;

@@ -128,7 +128,9 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     if (w == "never" && !is_stop_word(r.word(i + 1))) c.neg = true;
     const detail::verb_entry v = r.verb(i);
     const std::string_view next = r.word(i + 1);
-    const bool away = next == "away" || next == "clear" || next == "out" || next == "off";
+    // ("stay out of X", but "stay out there" is staying)
+    const bool away = next == "away" || next == "clear" || next == "off" ||
+                      (next == "out" && !r.is(i + 2, "there") && !r.is(i + 2, "here"));
     if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
       c.avoid = true;
     } else if (v.kind == verb_kind::maintain && std::string_view(v.lemma) == "keep" &&

@@ -351,6 +351,12 @@ name = "crew_quarters"
 name = "galley"
 [[proposition]]
 name = "sick_bay"
+[[proposition]]
+name = "observation_deck"
+[[proposition]]
+name = "radio_room"
+[[proposition]]
+name = "control_station"
 )toml";
 
 const expectation station_cases[] = {
@@ -374,6 +380,20 @@ const expectation station_cases[] = {
     // a plural in a list of places
     {"", "galley, sick bay, quarters, berth 2. in that order.",
      "F (galley & F (sick_bay & F (crew_quarters & F berth_2)))"},
+    // everyday words for the same room, and a long word clipped
+    {"", "go to the infirmary", "F sick_bay"},
+    {"", "fly up to the obs deck and then the med bay", "F (observation_deck & F sick_bay)"},
+    // a modifier of one name before the head of another: one place
+    {"", "head to the radio station", "F radio_room"},
+    // "stay off A and out of B", "stay out there"
+    {"", "stay off the galley and out of the sick bay", "G !galley & G !sick_bay"},
+    {"", "go out to the galley and stay out there", "F G galley"},
+    // a heading, "report to", "don't stop at"
+    {"", "Watch order: the galley is not to be entered until berth 2 has been visited.",
+     "!galley U berth_2"},
+    {"", "whenever you visit the galley report to the sick bay afterwards",
+     "G (galley -> F sick_bay)"},
+    {"", "go to berth 1. don't stop at the galley at all.", "F berth_1 & G !galley"},
 };
 
 TEST(rules_translator, new_domain_from_names_alone) {
