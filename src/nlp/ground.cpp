@@ -197,6 +197,12 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
       k == detail::verb_kind::depart) {
     return true;
   }
+  // ("head for the lifeboats", "make for the stairs")
+  if (before == "for" && b > 0 &&
+      (tokens[b - 1].norm == "make" ||
+       detail::lookup_verb(tokens[b - 1]).kind == detail::verb_kind::motion)) {
+    return true;
+  }
   return detail::is_path_preposition(before) || before == "to" || before == "at" ||
          before == "near" || before == "towards" || before == "toward" || before == "into" ||
          before == "from" || before == "by" || before == "around" || before == "beside" ||

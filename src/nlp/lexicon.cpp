@@ -440,7 +440,12 @@ lexicon::lexicon(const domain& d) {
       if (word_users[w].size() != 1 || single_words[pi].contains(w)) continue;
       // (a room number of three digits or more does: "bring it to 310")
       const bool long_number = numeric_key(w) && w.size() >= 3 && w.back() >= '0' && w.back() <= '9';
-      if (function_word(w) || (numeric_key(w) && !long_number) || w.size() < 3) continue;
+      // (and so does a code of digits and letters: "2b" of "apartment 2b", "b7" of "gate b7")
+      const bool code =
+          std::any_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+          std::any_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; }) &&
+          !numeric_key(w);
+      if (function_word(w) || (numeric_key(w) && !long_number) || (w.size() < 3 && !code)) continue;
       phrase_pattern p;
       p.body.push_back(slot_words{w});
       add(pi, p, w, true);
@@ -466,14 +471,26 @@ lexicon::lexicon(const domain& d) {
   claims synonyms(d.propositions.size()), spoken(d.propositions.size());
   std::vector<std::vector<std::string>> parts_of(d.propositions.size());
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
-    std::set<std::string> names;
+    std::set<std::string> names, written;
     for (const auto& phrase : plain_phrases[pi]) {
-      std::string lemma;
-      for (const auto& slot : phrase) lemma += (lemma.empty() ? "" : "_") + slot.front();
+      std::string lemma, as_written;
+      for (const auto& slot : phrase) {
+        lemma += (lemma.empty() ? "" : "_") + slot.front();
+        as_written += (as_written.empty() ? "" : "_") + slot.back();
+      }
       names.insert(lemma);
+      written.insert(as_written);
+    }
+    // (the everyday words by the name as written: "charging station", whose lemma is "charge")
+    for (const std::string& name : written) {
+      for (const std::string& syn : everyday_synonyms(name)) {
+        if (!names.contains(syn) && !written.contains(syn)) synonyms.claim(pi, syn);
+      }
     }
     for (const std::string& lemma : names) {
-      for (const auto& words : {place_synonyms(lemma), everyday_synonyms(lemma)}) {
+      for (const auto& words :
+           {place_synonyms(lemma),
+            written.contains(lemma) ? std::vector<std::string>{} : everyday_synonyms(lemma)}) {
         for (const std::string& syn : words) {
           if (!names.contains(syn)) synonyms.claim(pi, syn);
         }
@@ -494,11 +511,12 @@ lexicon::lexicon(const domain& d) {
       // proposition uses it ("lift" for the service elevator).
       const std::string& head = phrase.back().front();
       if (phrase.size() >= 2 && !others_use(head, pi) && !function_word(head) && !numeric_key(head)) {
-        for (const auto& words : {place_synonyms(head), everyday_synonyms(head)}) {
-          for (const std::string& syn : words) {
-            if (syn.find('_') == std::string::npos) synonyms.claim(pi, syn);
-          }
+        // (WordNet's one-word synonyms only; the everyday words as they are: "front door"
+        // for "main entrance")
+        for (const std::string& syn : place_synonyms(head)) {
+          if (syn.find('_') == std::string::npos) synonyms.claim(pi, syn);
         }
+        for (const std::string& syn : everyday_synonyms(head)) synonyms.claim(pi, syn);
       }
       std::string initials, fused;
       bool words_only = phrase.size() >= 2;

@@ -38,6 +38,51 @@ const char* to_string(link l) noexcept {
   return "?";
 }
 
+namespace {
+
+bool sentence_mark(std::string_view w) { return w == "." || w == "!" || w == "?" || w == ";"; }
+
+// A correction takes back what was said: "Go to A. Belay that, go to B", "go to A, no wait,
+// B", "scratch that"; "cancel the A run" takes back A alone.
+void drop_cancelled(const detail::reader& r, labelling& out) {
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const std::string_view w = r.word(i);
+    const bool retracting = w == "belay" || w == "scratch" || w == "cancel" || w == "disregard" ||
+                            w == "scrap" || w == "forget";
+    const bool all_of_it = (retracting && (r.is(i + 1, "that") || r.is(i + 1, "this"))) ||
+                           (w == "never" && r.is(i + 1, "mind")) ||
+                           (w == "no" && r.is(i + 1, "wait"));
+    if (all_of_it) {
+      // Back to the start of the sentence, or of the one before when the correction opens
+      // its own ("… the cargo hold. No wait, belay that, …").
+      std::size_t from = i;
+      while (from > 0 && !sentence_mark(r.word(from - 1))) --from;
+      bool opens = true;
+      for (std::size_t k = from; k < i; ++k) {
+        opens = opens && (r.is(k, "no") || r.is(k, "wait") || r.is(k, ",") || r.is(k, "oh") ||
+                          r.is(k, "actually"));
+      }
+      if (opens && from > 0) {
+        --from;
+        while (from > 0 && !sentence_mark(r.word(from - 1))) --from;
+      }
+      std::erase_if(out.roles, [&](const role_label& l) { return l.first >= from && l.last <= i; });
+      continue;
+    }
+    if (retracting) {
+      std::size_t k = i + 1;
+      while (r.is(k, "the") || r.is(k, "a") || r.is(k, "that") || r.is(k, "this")) ++k;
+      const std::size_t at = k;
+      std::erase_if(out.roles, [&](const role_label& l) {
+        return l.first == at && (l.role == role::destination || l.role == role::path);
+      });
+    }
+  }
+}
+
+}  // namespace
+
 role_labeller::role_labeller(const domain& d) : grounder_(d) {}
 
 labelling role_labeller::label(std::string_view instruction) const {
@@ -69,6 +114,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   }
 
   detail::label_roles(r, aside, out);
+  drop_cancelled(r, out);
   return out;
 }
 

@@ -354,9 +354,18 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
         // "whenever you are at X you must (later) go to Y": so does the main clause of a
         // condition.
         // "only once you have been to X are you allowed into Y": an inverted main clause.
-        if ((conditional_clause || current.link == link::after) && r.mention(i - 1) >= 0 &&
+        // ("only after X has been visited may the robot enter Y": after a passive too)
+        const bool event_before =
+            r.mention(i - 1) >= 0 ||
+            ((r.word(i - 1).ends_with("ed") || r.is(i - 1, "done") || r.is(i - 1, "seen")) &&
+             r.is(i - 2, "been") && i >= current.first + 3 && r.mention(i - 3) < 0 &&
+             std::any_of(mentions.begin(), mentions.end(),
+                         [&](const mention& m) { return m.first >= current.first && m.last < i; }));
+        if ((conditional_clause || current.link == link::after) && event_before &&
             (r.is(i + 1, "you") || r.is(i + 1, "it") || r.is(i + 1, "we") ||
-             (r.is(i + 1, "the") && (r.is(i + 2, "robot") || r.is(i + 2, "drone")))) &&
+             (r.is(i + 1, "the") && (r.is(i + 2, "robot") || r.is(i + 2, "drone"))) ||
+             // ("… may the reading room be entered")
+             r.mention(i + 1) >= 0 || (r.is(i + 1, "the") && r.mention(i + 2) >= 0)) &&
             (w == "are" || w == "can" || w == "may" || w == "will" || w == "do" || w == "should")) {
           close(i, link::then, "");
           continue;
@@ -413,9 +422,11 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
           grants && (!(r.is(i + 1, "to") || r.is(i + 1, "if") || r.is(i - 1, "is") ||
                        r.is(i - 1, "s") || r.is(i - 1, "be")) ||
                      (!r.is(i + 1, "to") && !r.is(i + 1, "if") && free_choice(cl.first, i)));
-      if (detail::is_permission_word(w) && !request && !filler && !r.is(i + 1, "not") &&
-          !r.is(i + 1, "t") &&
-          !(i > 0 && (r.negator(i - 1) || r.is(i - 1, "t"))) &&
+      // ("at no point may the rover go near X": a negated permission forbids)
+      bool negated = false;
+      for (std::size_t k = cl.first; k < i; ++k) negated = negated || r.negator(k);
+      if (detail::is_permission_word(w) && !request && !filler && !negated && !r.is(i + 1, "not") &&
+          !r.is(i + 1, "t") && !(i > 0 && (r.negator(i - 1) || r.is(i - 1, "t"))) &&
           r.mention(i) < 0) {
         cl.permission = true;
       }
@@ -530,6 +541,22 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
                              (c > 0 && !names_in[c - 1] && out.clauses[c - 1].last > 0 &&
                               r.is(out.clauses[c - 1].last - 1, "only"));
     if (only_before) out.clauses[c].only = true;
+  }
+  // "Crane, mixer, yard.", "Survey plan: office, scaffolding, crane": a bare list of three
+  // places or more, commas only and no verb, is a route in the order given.
+  for (clause& cl : out.clauses) {
+    std::size_t places = 0;
+    bool bare = true;
+    for (std::size_t k = cl.first; k < cl.last && bare; ++k) {
+      if (r.mention(k) >= 0) {
+        if (k == cl.first || r.mention(k - 1) != r.mention(k)) ++places;
+        continue;
+      }
+      const std::string_view w = r.word(k);
+      bare = w == "," || w == "the" || w == "." || w == "!" || r.is(k, "robot") ||
+             (k + 1 == cl.last && detail::is_punctuation(w));
+    }
+    if (bare && places >= 3) cl.ordered = true;
   }
   // ", in exactly that order" after the list it orders.
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {

@@ -49,6 +49,10 @@ class reader {
     }
     // "stop by X", "swing past X", "pop into X": a visit (but "never stop visiting" is not).
     const std::string_view w = g_.tokens[i].norm;
+    // "no wait, …", "oh wait": a correction, not a pause.
+    if (w == "wait" && i > 0 && (g_.tokens[i - 1].norm == "no" || g_.tokens[i - 1].norm == "oh")) {
+      return {};
+    }
     // "report to X", "report back to X": going there.
     const std::string_view nx = i + 1 < size() ? std::string_view(g_.tokens[i + 1].norm) : "";
     if ((w == "stop" || w == "swing" || w == "pop" || w == "stopping" || w == "swinging") &&
@@ -66,9 +70,10 @@ class reader {
   [[nodiscard]] bool negator(std::size_t i) const {
     const std::string_view w = word(i);
     // "in no particular order", "no matter which": no negation of a place.
-    if (w == "no" && (word(i + 1) == "particular" || word(i + 1) == "specific" ||
-                      word(i + 1) == "special" || word(i + 1) == "matter" ||
-                      word(i + 1) == "need" || word(i + 1) == "rush" || word(i + 1) == "problem")) {
+    if (w == "no" &&
+        (word(i + 1) == "particular" || word(i + 1) == "specific" || word(i + 1) == "special" ||
+         word(i + 1) == "matter" || word(i + 1) == "need" || word(i + 1) == "rush" ||
+         word(i + 1) == "problem" || word(i + 1) == "wait")) {
       return false;
     }
     // "never stop visiting X", "without ceasing": the negation cancels the stopping (but

@@ -28,7 +28,8 @@ void resolve_pronouns(grounding& g) {
       if (m.first <= i) return false;
       for (std::size_t k = m.first; k-- > i + 1 && k + 6 > m.first;) {
         const std::string_view w = g.tokens[k].norm;
-        if (detail::is_negator(w) || w == "t" || w == "away" || w == "clear" ||
+        if (detail::is_negator(w) || w == "t" || w == "away" || w == "clear" || w == "off" ||
+            (w == "out" && g.tokens[k + 1].norm == "of") ||
             detail::lookup_verb(g.tokens[k]).kind == detail::verb_kind::avoid) {
           return false;
         }
@@ -56,6 +57,8 @@ void resolve_pronouns(grounding& g) {
     }
     // "don't move from there", "never go away from there"
     if (w == "there" && prev == "from") return true;
+    // "don't go in X until then": the time a place named before was reached
+    if (w == "then" && (prev == "until" || prev == "till" || prev == "before")) return true;
     // "keep off it", "stay away from it", "avoid it": the place just named.
     if ((w == "it" || w == "them") &&
         (prev == "off" || (prev == "from" && i >= 2 && g.tokens[i - 2].norm == "away") ||
@@ -97,6 +100,8 @@ void resolve_pronouns(grounding& g) {
       return true;
     }
     if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
+    // "… then home to the hut and stop there": at the end of the plan, staying
+    if (prev == "stop" && (w == "there" || w == "here") && !goal_after(i)) return true;
     // "park yourself there", "settle itself here"
     if ((w == "there" || w == "here") && i >= 2 && (prev == "yourself" || prev == "itself") &&
         is_staying_word(g.tokens[i - 2].norm)) {
@@ -125,13 +130,19 @@ void resolve_pronouns(grounding& g) {
     bool inside = false;
     for (const mention& m : ms) inside = inside || (m.first <= i && i < m.last);
     if (inside) continue;
+    // ("until then" looks back past its own clause: "visit A first. don't enter X until then")
+    std::size_t bound = i;
+    if (g.tokens[i].norm == "then") {
+      while (bound > 0 && !sentence_mark(g.tokens[bound - 1].norm) &&
+             g.tokens[bound - 1].norm != "," && g.tokens[bound - 1].norm != "but") {
+        --bound;
+      }
+    }
     const mention* last = nullptr;
     std::size_t at = 0;
     for (std::size_t k = 0; k < ms.size(); ++k) {
-      if (ms[k].last <= i) {
-        last = &ms[k];
-        at = k + 1;
-      }
+      if (ms[k].last <= bound) last = &ms[k];
+      if (ms[k].last <= i) at = k + 1;
     }
     if (last == nullptr) continue;
     // "go to A via B and stay there": the place gone to, not the one passed on the way.

@@ -16,7 +16,7 @@ bool is_stop_word(std::string_view w) {
 bool is_staying_word(std::string_view w) {
   // ("wait there" is a pause before what comes next, so "wait" is not among them)
   for (std::string_view stem : {"hover", "park", "settle", "sit", "rest", "stay", "remain",
-                                "linger", "idle", "perch", "stand", "hang", "hold"}) {
+                                "linger", "idle", "perch", "stand", "hang", "hold", "standby"}) {
     if (w == stem) return true;
     if (w.size() > stem.size() && w.starts_with(stem)) {
       const std::string_view tail = w.substr(stem.size());
@@ -152,6 +152,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                 next == "on" || next == "over" || next == "above" || next == "by" ||
                 next == "inside" || next == "around" || next == "about")) {
       c.maintain = true;  // "hover there", "park here", "keep hovering at X"
+    } else if (w == "stop" && (next == "there" || next == "here") && r.mention(i + 1) >= 0) {
+      c.maintain = true;  // "stop there" at the end of a plan (the pronoun names the place)
     } else if ((w == "hold" || w == "holding") &&
                (next == "position" || next == "station" || next == "steady")) {
       c.maintain = true;  // "hold position over X"

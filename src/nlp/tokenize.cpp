@@ -182,7 +182,12 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     out.push_back(make_word(instruction, split, end, "not"));
     return;
   }
-  // Text-message spellings of the words that carry structure: "can u go", "u r in X".
+  // Text-message spellings of the words that carry structure: "can u go", "u r in X", "stay
+  // ther".
+  if (norm == "ther") {
+    out.push_back(make_word(instruction, begin, end, "there"));
+    return;
+  }
   if (norm == "u" || norm == "ya") {
     out.push_back(make_word(instruction, begin, end, "you"));
     return;
@@ -201,6 +206,26 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     number.lemma = lemmatize(number.norm);
     number.text = std::string(instruction.substr(number.begin, end - number.begin));
     number.end = end;
+    return;
+  }
+  // "no sooner than X" and a clause opening "not until X" are "only after X" ("Y may be
+  // entered no sooner than X is checked", "Not until X is visited may Y be entered").
+  if (norm == "than" && out.size() >= 2 && out[out.size() - 1].norm == "sooner" &&
+      out[out.size() - 2].norm == "no") {
+    token& no = out[out.size() - 2];
+    no = make_word(instruction, no.begin, no.end, "only");
+    out.back() = make_word(instruction, out.back().begin, end, "after");
+    return;
+  }
+  // (after a comma it repeats a negation: "do not enter X, not until Y" is "… until Y")
+  if (norm == "until" && !out.empty() && out.back().norm == "not" &&
+      (out.size() == 1 || out[out.size() - 2].punct)) {
+    if (out.size() >= 2 && out[out.size() - 2].norm == ",") {
+      out.back() = make_word(instruction, out.back().begin, end, "until");
+      return;
+    }
+    out.back() = make_word(instruction, out.back().begin, out.back().end, "only");
+    out.push_back(make_word(instruction, begin, end, "after"));
     return;
   }
   // "prior to X" is "before X".

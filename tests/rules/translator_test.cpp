@@ -357,6 +357,10 @@ name = "observation_deck"
 name = "radio_room"
 [[proposition]]
 name = "control_station"
+[[proposition]]
+name = "charging_station"
+[[proposition]]
+name = "locker_2c"
 )toml";
 
 const expectation station_cases[] = {
@@ -394,6 +398,30 @@ const expectation station_cases[] = {
     {"", "whenever you visit the galley report to the sick bay afterwards",
      "G (galley -> F sick_bay)"},
     {"", "go to berth 1. don't stop at the galley at all.", "F berth_1 & G !galley"},
+    // a code of digits and letters alone; the everyday word by the name as written
+    {"", "bring it to 2c", "F locker_2c"},
+    {"", "battery low, go to the charger", "F charging_station"},
+    // a correction takes back what it follows
+    {"", "go to the cargo hold. no wait, belay that, go to the galley.", "F galley"},
+    {"", "go to the galley, no wait, the sick bay", "F sick_bay"},
+    {"", "cancel the galley run. stay in the sick bay and don't leave it.", "G sick_bay"},
+    // staying words and slips
+    {"", "standby at the galley and dont leave it", "G galley"},
+    {"", "go to the galley and stay ther", "F G galley"},
+    {"", "go to the galley and stop there. keep off berth 2.", "F G galley & G !berth_2"},
+    // bounds: "until then", inverted permissions, a negated permission
+    {"", "visit berth 1 first. dont go in the galley until then", "!galley U berth_1"},
+    {"", "Only after the galley has been visited may the robot enter the sick bay.",
+     "!sick_bay U galley"},
+    {"", "Not until the galley has been visited may the sick bay be entered.",
+     "!sick_bay U galley"},
+    {"", "the sick bay may be entered no sooner than the galley has been checked",
+     "!sick_bay U galley"},
+    {"", "do not enter the sick bay, not until you have been to the galley", "!sick_bay U galley"},
+    {"", "at no point may you go near the galley until you have been to berth 1",
+     "!galley U berth_1"},
+    // a bare list of places is a route in order
+    {"", "Galley, sick bay, berth 3.", "F (galley & F (sick_bay & F berth_3))"},
 };
 
 TEST(rules_translator, new_domain_from_names_alone) {
