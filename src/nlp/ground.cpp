@@ -239,11 +239,13 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
       detail::is_english_verb(t.lemma) &&
       (next == "position" || next == "station" || next == "steady" || next == "still" ||
        next == "there" || next == "here" || next == "at" || next == "in" || next == "on" ||
-       next == "over" || next == "up" || next == "off" || next == "back" || next == "tight")) {
+       next == "over" || next == "up" || next == "off" || next == "back" || next == "tight" ||
+       next == "your")) {
     return false;
   }
-  const bool inflected = written != t.lemma && written != e.phrase &&
-                         (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"));
+  const bool inflected =
+      written != t.lemma && written != e.phrase && written != e.written &&
+      (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"));
   // An item of a list of places stands where one goes: "gym, galley, quarters, cupola", "the
   // bay, then packing."
   auto list_item = [&] {
@@ -465,13 +467,14 @@ grounding grounder::ground(std::string_view instruction) const {
       mt.phrase = m.best->phrase;
       // "the raw materials store", "the pool area": a generic place noun after the name
       // belongs to the mention (so lists and choices read on past it).
-      // So does the head word of another place's name after a modifier of this one's: "the
-      // host station" is the host stand, not the host stand and the dish station.
+      // So does the head word of another place's name after this one's name or modifier:
+      // "the host station" is the host stand, not the host stand and the dish station; "the
+      // left luggage office" is left luggage, not left luggage and the ticket office.
       const std::size_t after = i + m.length;
       const auto joins = [&] {
         if (after >= n || tokens[after].punct) return false;
         if (generic_place_noun(tokens[after].norm)) return true;
-        if (m.best->lone_word != detail::entry::lone::modifier) return false;
+        if (m.best->lone_word == detail::entry::lone::head) return false;
         const match next = best_at(after);
         return next.best != nullptr && next.length == 1 && next.tied.empty() &&
                next.best->lone_word == detail::entry::lone::head &&

@@ -340,6 +340,7 @@ lexicon::lexicon(const domain& d) {
   std::vector<std::set<std::string>> plain_words(d.propositions.size());
   std::vector<std::set<std::string>> single_words(d.propositions.size());
   std::vector<std::vector<std::vector<slot_words>>> plain_phrases(d.propositions.size());
+  std::vector<std::unordered_map<std::string, std::string>> written_as(d.propositions.size());
   auto add = [&](std::uint32_t prop, const phrase_pattern& p, std::string phrase, bool derived) {
     entry e;
     e.proposition = prop;
@@ -380,6 +381,15 @@ lexicon::lexicon(const domain& d) {
       if (compiled->context.empty()) {
         for (const auto& s : compiled->body) {
           for (const auto& k : s) plain_words[pi].insert(k);
+        }
+        // (and the plurals as written, by their keys: "toilets" of "portable toilets"; not
+        // "cooking" of "cooking area", which is as often a verb)
+        std::string spaced = text;
+        std::replace(spaced.begin(), spaced.end(), '_', ' ');
+        for (const token& t : tokenize(spaced)) {
+          if (!t.punct && t.norm.ends_with('s') && t.norm != match_key(t.lemma)) {
+            written_as[pi][match_key(t.lemma)] = t.norm;
+          }
         }
         if (compiled->body.size() == 1 && compiled->body[0].size() == 1) {
           single_words[pi].insert(compiled->body[0][0]);
@@ -454,6 +464,9 @@ lexicon::lexicon(const domain& d) {
             return std::find(phrase.back().begin(), phrase.back().end(), w) != phrase.back().end();
           });
       entries.back().lone_word = ends_one ? entry::lone::head : entry::lone::modifier;
+      if (const auto it = written_as[pi].find(w); it != written_as[pi].end()) {
+        entries.back().written = it->second;
+      }
     }
   }
   // What WordNet adds: the other words for a place ("falls" for "waterfall"), and the first
@@ -526,6 +539,11 @@ lexicon::lexicon(const domain& d) {
         if (!w.empty()) initials += w[0];
         fused += w;
       }
+      // ("p2" for "platform 2", "b7" for "berth 7")
+      if (phrase.size() == 2 && lower_word(phrase[0].back()) && numeric_key(phrase[1].front()) &&
+          phrase[1].front().back() >= '0' && phrase[1].front().back() <= '9') {
+        spoken.claim(pi, phrase[0].back().substr(0, 1) + phrase[1].front());
+      }
       if (words_only) {
         if (!is_english_word(initials) && !function_word(initials)) spoken.claim(pi, initials);
         if (phrase.size() == 2) spoken.claim(pi, fused);
@@ -550,8 +568,14 @@ lexicon::lexicon(const domain& d) {
       for (const auto& slot : phrase) {
         for (std::string& form : spoken_numbers(slot.front())) spoken.claim(pi, std::move(form));
       }
-      if (std::string ordinal = ordinal_form(phrase); !ordinal.empty())
+      if (std::string ordinal = ordinal_form(phrase); !ordinal.empty()) {
+        // (and the ordinal alone after an article, unless another name says it: "head over to
+        // the 3rd" on a course of numbered holes, but not in a building whose floors are
+        // "first floor", "second floor")
+        const std::string alone = ordinal.substr(0, ordinal.find(' '));
+        if (!others_use(alone, pi)) spoken.claim(pi, std::string(after_article) + alone);
         spoken.claim(pi, std::move(ordinal));
+      }
     }
   }
   for (std::uint32_t pi = 0; pi < spoken.of.size(); ++pi) {

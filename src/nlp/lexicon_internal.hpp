@@ -64,6 +64,7 @@ struct entry {
   /// A lone word that ends its phrase ("station" of "dish station"), or only modifies
   /// ("host" of "host stand").
   enum class lone { none, head, modifier } lone_word = lone::none;
+  std::string written;  ///< a lone word as its name writes it, when that is inflected ("toilets")
 };
 
 /// A domain's phrases, compiled for matching. Immutable after construction.

@@ -81,6 +81,35 @@ void drop_cancelled(const detail::reader& r, labelling& out) {
   }
 }
 
+// "The mixer is running, so never go near it", "There's a crowd at the stadium, so never fly
+// over it": a place only spoken of, then avoided by a pronoun, is no goal.
+void drop_described(const detail::reader& r, labelling& out) {
+  const auto& mentions = out.ground.mentions;
+  std::vector<std::size_t> dropped;
+  for (const role_label& l : out.roles) {
+    if (l.role != role::avoid) continue;
+    const int mi = r.mention(l.first);
+    if (mi < 0 || mentions[static_cast<std::size_t>(mi)].phrase != "it") continue;
+    // the antecedent: the last role before it for the same place
+    const role_label* before = nullptr;
+    for (const role_label& o : out.roles) {
+      if (o.last <= l.first && o.proposition == l.proposition) before = &o;
+    }
+    if (before == nullptr || (before->role != role::destination && before->role != role::theme)) {
+      continue;
+    }
+    const clause& cl = out.clauses[before->clause];
+    bool commanded = false;
+    for (std::size_t k = cl.first; k < before->first; ++k) {
+      commanded = commanded || r.verb(k).kind != detail::verb_kind::none;
+    }
+    if (!commanded) dropped.push_back(before->first);
+  }
+  std::erase_if(out.roles, [&](const role_label& l) {
+    return std::find(dropped.begin(), dropped.end(), l.first) != dropped.end();
+  });
+}
+
 }  // namespace
 
 role_labeller::role_labeller(const domain& d) : grounder_(d) {}
@@ -115,6 +144,7 @@ labelling role_labeller::label(std::string_view instruction) const {
 
   detail::label_roles(r, aside, out);
   drop_cancelled(r, out);
+  drop_described(r, out);
   return out;
 }
 

@@ -412,8 +412,12 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
     for (std::size_t i = cl.first; i < cl.last; ++i) {
       const std::string_view w = r.word(i);
       // ("can you take a look at X", "could you go to X": a request, not a permission)
+      // ("could the rover make its way to X?": a modal that opens a question asks)
       const bool request = (w == "can" || w == "could" || w == "would") &&
-                           (r.is(i + 1, "you") || (r.is(i - 1, "you") && polite));
+                           (r.is(i + 1, "you") || (r.is(i - 1, "you") && polite) ||
+                            ((i == 0 || detail::is_punctuation(r.word(i - 1)) ||
+                              r.is(i - 1, "so") || r.is(i - 1, "please")) &&
+                             (r.is(i + 1, "the") || r.is(i + 1, "it") || r.is(i + 1, "we"))));
       // ("ok", "fine" grant something only as "it's ok to …", "is fine if …"; "go there ok"
       // is a filler; so is "any order is fine", "either A or B is fine": the choice is free,
       // the goal is not)

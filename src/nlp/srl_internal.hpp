@@ -60,6 +60,15 @@ class reader {
       static const detail::verb_entry visit{verb_kind::motion, "stop", "reach-51.8"};
       return visit;
     }
+    // "traverse to X", "cross over to X": going there (a verb of passing names a waypoint
+    // only when it has an object).
+    if (nx == "to" || nx == "towards" || nx == "toward") {
+      const detail::verb_entry v = detail::lookup_verb(g_.tokens[i]);
+      if (v.kind == verb_kind::traverse) {
+        static const detail::verb_entry go{verb_kind::motion, "go", "reach-51.8"};
+        return go;
+      }
+    }
     if ((w == "report" || w == "reporting") && (nx == "to" || nx == "back")) {
       static const detail::verb_entry go{verb_kind::motion, "report", "reach-51.8"};
       return go;
@@ -89,8 +98,16 @@ class reader {
     // "all but the green ones", "anything but blue"
     if (w == "but" && i > 0) {
       const std::string_view p = word(i - 1);
-      return p == "all" || p == "everything" || p == "anything" || p == "any" || p == "every" ||
-             p == "blocks" || p == "cubes" || p == "objects";
+      if (p == "all" || p == "everything" || p == "anything" || p == "any" || p == "every" ||
+          p == "blocks" || p == "cubes" || p == "objects") {
+        return true;
+      }
+      // "every block but", "any color but", "all the boxes but"
+      for (std::size_t k = i - 1; k > 0 && k + 3 >= i; --k) {
+        if (mention(k) >= 0 || is(k, ",")) break;
+        const std::string_view q = word(k - 1);
+        if (q == "every" || q == "any" || q == "all" || q == "each") return true;
+      }
     }
     if (w == "other" && word(i + 1) == "than") return true;
     return false;

@@ -62,8 +62,9 @@ void resolve_pronouns(grounding& g) {
     // "keep off it", "stay away from it", "avoid it": the place just named.
     if ((w == "it" || w == "them") &&
         (prev == "off" || (prev == "from" && i >= 2 && g.tokens[i - 2].norm == "away") ||
-         (prev == "of" && i >= 2 && g.tokens[i - 2].norm == "out") ||
-                      detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::avoid)) {
+         (prev == "of" && i >= 2 &&
+          (g.tokens[i - 2].norm == "out" || g.tokens[i - 2].norm == "clear")) ||
+         detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::avoid)) {
       return true;
     }
     // "going back to it", "return to it": the place just named.

@@ -129,6 +129,11 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
       }
     }
     if (coordinated && r.is(window, "then")) coordinated = false;
+    // "head to the scaffolding the mixer is running": a subject, not one more of the list
+    if (coordinated && !coordinator && !r.is(window, ",") &&
+        (is_copula(r.word(m.last)) || is_modal(r.word(m.last)))) {
+      coordinated = false;
+    }
     // "the bathroom, and the garage last": the last one comes after the others.
     if (coordinated && (r.is(m.last, "last") || (r.is(m.last, "at") && r.is(m.last + 1, "the") &&
                                                   r.is(m.last + 2, "end")))) {
@@ -181,11 +186,13 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
         std::size_t j = m.last;
         for (;;) {
           std::size_t k = j;
+          bool joined = false;  // ("berth 1 the galley is closed": two clauses, no list)
           while (r.is(k, "and") || r.is(k, "or") || r.is(k, ",") || r.is(k, "the") ||
                  r.is(k, "a") || r.is(k, "both") || r.is(k, "either")) {
+            joined = joined || r.is(k, "and") || r.is(k, "or") || r.is(k, ",");
             ++k;
           }
-          if (k == j || r.mention(k) < 0) return j;
+          if (k == j || !joined || r.mention(k) < 0) return j;
           j = mentions[static_cast<std::size_t>(r.mention(k))].last;
         }
       }();

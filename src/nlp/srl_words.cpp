@@ -129,7 +129,10 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     const detail::verb_entry v = r.verb(i);
     const std::string_view next = r.word(i + 1);
     // ("stay out of X", but "stay out there" is staying)
-    const bool away = next == "away" || next == "clear" || next == "off" ||
+    // ("stay well clear of X", "keep far away from X")
+    const bool intensified = (next == "well" || next == "far" || next == "right") &&
+                             (r.is(i + 2, "clear") || r.is(i + 2, "away"));
+    const bool away = next == "away" || next == "clear" || next == "off" || intensified ||
                       (next == "out" && !r.is(i + 2, "there") && !r.is(i + 2, "here"));
     if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
       c.avoid = true;
@@ -155,7 +158,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     } else if (w == "stop" && (next == "there" || next == "here") && r.mention(i + 1) >= 0) {
       c.maintain = true;  // "stop there" at the end of a plan (the pronoun names the place)
     } else if ((w == "hold" || w == "holding") &&
-               (next == "position" || next == "station" || next == "steady")) {
+               (next == "position" || next == "station" || next == "steady" ||
+                ((next == "your" || next == "its") && r.is(i + 2, "position")))) {
       c.maintain = true;  // "hold position over X"
     } else if (v.kind == verb_kind::depart || w == "outside" ||
                (w == "off" && !r.is(i - 1, "hold") && !dropping_off(r, i) &&

@@ -422,6 +422,20 @@ const expectation station_cases[] = {
      "!galley U berth_1"},
     // a bare list of places is a route in order
     {"", "Galley, sick bay, berth 3.", "F (galley & F (sick_bay & F berth_3))"},
+    // a place only spoken of, then avoided by a pronoun, is no goal
+    {"", "there's a crowd at the galley, so never go near it. go to berth 2.",
+     "F berth_2 & G !galley"},
+    {"", "head to berth 1 the galley is closed so never go near it", "F berth_1 & G !galley"},
+    {"", "the galley is busy this morning, so stay well clear of it. visit the sick bay.",
+     "F sick_bay & G !galley"},
+    // an ordinal alone, a letter and number, a name before another's head noun
+    {"", "head over to the 3rd", "F berth_3"},
+    {"", "robot to b2, over", "F berth_2"},
+    {"", "go to the galley station", "F galley"},
+    // "hold your position", a question by modal, a verb of passing with "to"
+    {"", "hold your position at the galley", "G galley"},
+    {"", "Could the robot visit either the galley or the sick bay?", "F (galley | sick_bay)"},
+    {"", "traverse to the galley via berth 1", "F (berth_1 & F galley)"},
 };
 
 TEST(rules_translator, new_domain_from_names_alone) {
