@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -101,11 +102,16 @@ name = "landmark_1"
     EXPECT_NE(e.phrase, "1");     // a short number never stands alone
   }
   // the distinctive words, and the names run together; "rr" are red room's initials ("br",
-  // bromine, is an English word and no initials where WordNet is installed)
-  for (const char* w : {"red", "blue", "landmark", "redroom", "blueroom", "rr"}) {
+  // bromine, is an English word and no initials where WordNet is installed); the numbered
+  // name with an ordinal, alone after an article, and as letter and number
+  for (const char* w :
+       {"red", "blue", "landmark", "redroom", "blueroom", "rr", "1st landmark", "l1"}) {
     EXPECT_TRUE(derived.contains(w)) << w;
   }
-  EXPECT_LE(derived.size(), 7U);
+  EXPECT_TRUE(std::any_of(derived.begin(), derived.end(), [](const std::string& w) {
+    return w.starts_with("the|") && w.ends_with(" 1st");
+  }));
+  EXPECT_LE(derived.size(), 9U);
   const auto* room = lex.find("room");
   ASSERT_NE(room, nullptr);
   EXPECT_EQ(lex.users[*room].size(), 2U);
