@@ -104,7 +104,7 @@ const wordnet& loaded() {
 bool plain_word(std::string_view w) {
   if (w.size() < 3) return false;
   for (const char c : w) {
-    if (!((c >= 'a' && c <= 'z') || c == '_')) return false;
+    if (!((c >= 'a' && c <= 'z') || c == '_' || c == '-')) return false;
   }
   return true;
 }

@@ -474,6 +474,11 @@ grounding grounder::ground(std::string_view instruction) const {
       const auto joins = [&] {
         if (after >= n || tokens[after].punct) return false;
         if (generic_place_noun(tokens[after].norm)) return true;
+        // ("the ice cream place or …"; but "… room place the block" is a verb)
+        if (tokens[after].norm == "place" &&
+            (after + 1 == n || tokens[after + 1].punct || coordinator(tokens[after + 1]))) {
+          return true;
+        }
         if (m.best->lone_word == detail::entry::lone::head) return false;
         const match next = best_at(after);
         return next.best != nullptr && next.length == 1 && next.tied.empty() &&

@@ -35,6 +35,8 @@ struct phrase_pattern {
 
 /// Words that never start, end or fuzzily match a mention on their own ("the", "go", "to").
 [[nodiscard]] bool function_word(std::string_view key);
+/// "small", "big", "old", "main": a word that describes a place without naming one.
+[[nodiscard]] bool generic_adjective(std::string_view key);
 
 /// A misspelt function word ("rectanglular" for "rectangular"), by the same length-scaled
 /// edit distance as the typo tolerance; never true for words under five letters.

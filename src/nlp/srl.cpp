@@ -110,6 +110,31 @@ void drop_described(const detail::reader& r, labelling& out) {
   });
 }
 
+// "You're at the post office now. Remain there.", "I need you at the front desk. Please don't
+// leave it.": where the robot is said to be already is no goal when it is to stay there.
+void drop_present_place(const detail::reader& r, labelling& out) {
+  std::vector<std::size_t> dropped;
+  for (const role_label& l : out.roles) {
+    if (l.role != role::destination) continue;
+    const bool kept_there =
+        std::any_of(out.roles.begin(), out.roles.end(), [&](const role_label& o) {
+          return o.role == role::stay && !o.eventual && o.proposition == l.proposition &&
+                 o.first > l.first;
+        });
+    if (!kept_there) continue;
+    const clause& cl = out.clauses[l.clause];
+    bool you = false, commanded = false;
+    for (std::size_t k = cl.first; k < l.first; ++k) {
+      you = you || r.is(k, "you") || r.is(k, "you're") || r.is(k, "youre");
+      commanded = commanded || (r.verb(k).kind != detail::verb_kind::none && !r.is(k, "need"));
+    }
+    if (you && !commanded) dropped.push_back(l.first);
+  }
+  std::erase_if(out.roles, [&](const role_label& l) {
+    return std::find(dropped.begin(), dropped.end(), l.first) != dropped.end();
+  });
+}
+
 }  // namespace
 
 role_labeller::role_labeller(const domain& d) : grounder_(d) {}
@@ -145,6 +170,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   detail::label_roles(r, aside, out);
   drop_cancelled(r, out);
   drop_described(r, out);
+  drop_present_place(r, out);
   return out;
 }
 

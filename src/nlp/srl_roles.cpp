@@ -114,7 +114,8 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
       } else if (coordinator && !prep_before_prev.empty() && w == prep_before_prev) {
         // "get to A or to B", "end up at A or at B": the preposition is repeated.
       } else if (!(w == "," || w == "the" || w == "a" || w == "an" || w == "either" ||
-                   w == "both" || w == "then" || w == "also" || w == "as" || w == "well")) {
+                   w == "both" || w == "then" || w == "also" || w == "as" || w == "well" ||
+                   (coordinator && detail::generic_adjective(w)))) {  // "or the big wheel"
         coordinated = false;
       }
     }

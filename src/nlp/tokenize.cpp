@@ -188,6 +188,13 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     out.push_back(make_word(instruction, begin, end, "there"));
     return;
   }
+  if (norm == "evry") norm = "every";
+  // "everytime" is "every time"
+  if (norm == "everytime") {
+    out.push_back(make_word(instruction, begin, begin + 5, "every"));
+    out.push_back(make_word(instruction, begin + 5, end, "time"));
+    return;
+  }
   if (norm == "u" || norm == "ya") {
     out.push_back(make_word(instruction, begin, end, "you"));
     return;

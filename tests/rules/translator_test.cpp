@@ -436,6 +436,14 @@ const expectation station_cases[] = {
     {"", "hold your position at the galley", "G galley"},
     {"", "Could the robot visit either the galley or the sick bay?", "F (galley | sick_bay)"},
     {"", "traverse to the galley via berth 1", "F (berth_1 & F galley)"},
+    // a generic adjective inside a list or a choice, a name with "place", "evry"/"everytime"
+    {"", "go to berth 1 or the big galley", "F (berth_1 | galley)"},
+    {"", "go to the galley place or the sick bay", "F (galley | sick_bay)"},
+    {"", "everytime u visit the galley go to the sick bay after", "G (galley -> F sick_bay)"},
+    {"", "evry time you pass berth 2 go to the galley afterwards", "G (berth_2 -> F galley)"},
+    // where the robot already is, kept: staying, not going
+    {"", "You're at the galley now. Remain there.", "G galley"},
+    {"", "I need you at the sick bay. Please don't leave it.", "G sick_bay"},
 };
 
 TEST(rules_translator, new_domain_from_names_alone) {
