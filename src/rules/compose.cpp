@@ -707,14 +707,19 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
       continue;
     }
     if (bounded || reading == avoid_reading::until) {
-      int t = goal_in_clause_after(a.clause);
-      const bool named = t >= 0;
-      // "Get to A without passing X on the way, and afterwards go to B": the route is A's.
-      if (t < 0 && a.route && a.scope != nlp::scope::until) {
+      // "Get to A without passing X on the way, and afterwards go to B": the route is A's,
+      // the goal of its own clause (unless an "until" clause names the end).
+      int own = -1;
+      if (a.route && a.scope != nlp::scope::until) {
         for (std::size_t i = 0; i < goals.size(); ++i) {
-          if (goals[i].clause == a.clause) t = static_cast<int>(i);
+          if (goals[i].clause == a.clause) own = static_cast<int>(i);
         }
       }
+      const bool until_next =
+          a.clause + 1 < l.clauses.size() && l.clauses[a.clause + 1].link == nlp::link::until;
+      int t = own >= 0 && !until_next ? own : goal_in_clause_after(a.clause);
+      const bool named = t >= 0 && t != own;
+      if (t < 0) t = own;
       if (t < 0) t = static_cast<int>(goals.size()) - 1;
       // A goal named by "until" that is not the first step, is visited repeatedly, or is one
       // of several in any order ("until you've been to both A and B"): the avoidance ends at

@@ -444,6 +444,9 @@ const expectation station_cases[] = {
     // where the robot already is, kept: staying, not going
     {"", "You're at the galley now. Remain there.", "G galley"},
     {"", "I need you at the sick bay. Please don't leave it.", "G sick_bay"},
+    // an avoided route belongs to the goal of its own clause
+    {"", "get to the galley without crossing berth 1 on the way, then go to the sick bay",
+     "(!berth_1 U galley) & F (galley & F sick_bay)"},
 };
 
 TEST(rules_translator, new_domain_from_names_alone) {
