@@ -135,6 +135,18 @@ void drop_present_place(const detail::reader& r, labelling& out) {
   });
 }
 
+// "Security rule: …", "Kitchen notice: …": a place named in a heading is no goal.
+void drop_headings(const detail::reader& r, labelling& out) {
+  std::size_t sentence = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (sentence_mark(r.word(i))) sentence = i + 1;
+    if (detail::heading_at(r, sentence, i)) {
+      std::erase_if(out.roles,
+                    [&](const role_label& l) { return l.first >= sentence && l.last <= i; });
+    }
+  }
+}
+
 }  // namespace
 
 role_labeller::role_labeller(const domain& d) : grounder_(d) {}
@@ -171,6 +183,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   drop_cancelled(r, out);
   drop_described(r, out);
   drop_present_place(r, out);
+  drop_headings(r, out);
   return out;
 }
 

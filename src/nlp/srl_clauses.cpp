@@ -59,6 +59,20 @@ std::vector<bool> find_asides(const reader& r) {
   return aside;
 }
 
+bool heading_at(const reader& r, std::size_t from, std::size_t colon) {
+  if (!r.is(colon, ":") || colon <= from || colon > from + 3 || r.mention(colon - 1) >= 0) {
+    return false;
+  }
+  const std::string_view h = r.word(colon - 1);
+  const bool numbered =
+      colon >= from + 2 && r.is(colon - 2, "step") && !h.empty() && h[0] >= '0' && h[0] <= '9';
+  return numbered || h == "order" || h == "orders" || h == "plan" || h == "task" || h == "tasks" ||
+         h == "job" || h == "note" || h == "reminder" || h == "mission" || h == "instruction" ||
+         h == "instructions" || h == "request" || h == "update" || h == "message" || h == "memo" ||
+         h == "rule" || h == "rules" || h == "policy" || h == "notice" || h == "briefing" ||
+         h == "alert" || h == "warning";
+}
+
 void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& out) {
   const std::size_t n = r.size();
   const auto& mentions = out.ground.mentions;
@@ -117,19 +131,9 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
       // "Watch order: …", "Task:", "Step 2:", "Daily plan:": a heading says what kind of
       // text follows, and its words ("watch") are no verb of it. ("Sequence:" and "Over and
       // over:" say how it is done, and stay.)
-      if (w == ":" && i > current.first && i <= current.first + 3) {
-        const std::string_view h = r.word(i - 1);
-        const bool numbered = i >= current.first + 2 && r.is(i - 2, "step") && !h.empty() &&
-                              h[0] >= '0' && h[0] <= '9';
-        const bool heading = numbered || h == "order" || h == "orders" || h == "plan" ||
-                             h == "task" || h == "tasks" || h == "job" || h == "note" ||
-                             h == "reminder" || h == "mission" || h == "instruction" ||
-                             h == "instructions" || h == "request" || h == "update" ||
-                             h == "message" || h == "memo";
-        if (heading && r.mention(i - 1) < 0) {
-          current.first = i + 1;
-          continue;
-        }
+      if (w == ":" && detail::heading_at(r, current.first, i)) {
+        current.first = i + 1;
+        continue;
       }
       if (w == ",") {
         // "under no circumstances, go …", "whatever you do, never …": the adverbial belongs to

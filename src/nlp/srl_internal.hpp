@@ -159,6 +159,9 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to);
 void resolve_pronouns(grounding& g);
 /// The tokens of asides ("A or, if you prefer, B", "A or, failing that, B"): a choice goes on.
 std::vector<bool> find_asides(const reader& r);
+/// Whether the words [from, colon) and the ':' at `colon` are a heading ("Watch order:",
+/// "Security rule:", "Step 2:"): they say what kind of text follows.
+bool heading_at(const reader& r, std::size_t from, std::size_t colon);
 /// Splits the instruction into clauses and reads what each says of itself (permission,
 /// order, "first", "only after").
 void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& out);

@@ -27,9 +27,13 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
   for (std::size_t c = 0; c < out.clauses.size(); ++c) {
     const clause& cl = out.clauses[c];
     for (std::size_t i = cl.first; i < cl.last; ++i) {
+      // (a word of a name is no repetition: "the patrol hut"; nor is "Patrol to drone", the
+      // ski patrol calling)
+      if (r.mention(i) >= 0) continue;
       const std::string_view w = r.word(i);
       const std::string_view nx = r.word(i + 1);
-      if (detail::is_repeat_word(w) || (w == "over" && r.is(i + 1, "and")) ||
+      if ((detail::is_repeat_word(w) && !(w == "patrol" && nx == "to")) ||
+          (w == "over" && r.is(i + 1, "and")) ||
           // "again and again", "time and again" (a lone "again" is once more)
           (w == "again" && (r.is(i + 1, "and") || r.is(i - 1, "and"))) ||
           // ("keep going", "keep moving on": carrying on, not a repetition)
@@ -52,9 +56,9 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
             nx == "half")) ||
           ((w == "loop" || w == "looping" || w == "circuit" || w == "circle") &&
            r.mention(i + 1 + (r.is(i + 1, "the") ? 1 : 0)) >= 0) ||
-          ((w == "cycle" || w == "cycling" || w == "loop" || w == "looping" ||
-            w == "circle" || w == "circling" || w == "alternate" || w == "alternating" ||
-            w == "shuttle" || w == "shuttling" || w == "rotate" || w == "rotating") &&
+          ((w == "cycle" || w == "cycling" || w == "loop" || w == "looping" || w == "circle" ||
+            w == "circling" || w == "alternate" || w == "alternating" || w == "shuttle" ||
+            w == "shuttling" || w == "rotate" || w == "rotating") &&
            (nx == "between" || nx == "through" || nx == "among" || nx == "around" ||
             nx == "from"))) {
         repeat_clause[c] = true;

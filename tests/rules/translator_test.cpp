@@ -361,6 +361,8 @@ name = "control_station"
 name = "charging_station"
 [[proposition]]
 name = "locker_2c"
+[[proposition]]
+name = "patrol_hut"
 )toml";
 
 const expectation station_cases[] = {
@@ -444,6 +446,10 @@ const expectation station_cases[] = {
     // where the robot already is, kept: staying, not going
     {"", "You're at the galley now. Remain there.", "G galley"},
     {"", "I need you at the sick bay. Please don't leave it.", "G sick_bay"},
+    // a word of a name is no repetition; a place named in a heading is no goal
+    {"", "patrol to robot: go to the control station, over", "F control_station"},
+    {"", "take the kit to the patrol hut", "F patrol_hut"},
+    {"", "Radio room rule: the robot must never enter the galley.", "G !galley"},
     // an avoided route belongs to the goal of its own clause
     {"", "get to the galley without crossing berth 1 on the way, then go to the sick bay",
      "(!berth_1 U galley) & F (galley & F sick_bay)"},
