@@ -243,8 +243,20 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
        next == "your")) {
     return false;
   }
+  // (a possessive written without its apostrophe is the name still: "st marys")
+  const auto bare = [](std::string w) {
+    std::erase(w, '\'');
+    return w;
+  };
+  // A lone word before a number names that number's place, not its own ("class 2" where
+  // "class 1" is a phrase of the first classroom).
+  if (e.lone_word != detail::entry::lone::none && !next.empty() && next[0] >= '0' &&
+      next[0] <= '9') {
+    return false;
+  }
   const bool inflected =
       written != t.lemma && written != e.phrase && written != e.written &&
+      (e.written.empty() || bare(written) != bare(e.written)) &&
       (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"));
   // An item of a list of places stands where one goes: "gym, galley, quarters, cupola", "the
   // bay, then packing."

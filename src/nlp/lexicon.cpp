@@ -644,30 +644,35 @@ lexicon::lexicon(const domain& d) {
     }
   }
   // The words two phrases of one proposition begin with name it too ("check in" of "check in
-  // hall" and "check in counter"), unless another proposition has a phrase beginning so.
+  // hall" and "check in counter"), and so does a name of three words or more without its head
+  // noun ("first aid" of "first aid tent", "St Mary's" of "St Mary's Church"), unless another
+  // proposition has a phrase beginning so.
+  std::set<std::pair<std::uint32_t, std::vector<slot_words>>> prefixes;
+  auto add_prefix = [&](std::uint32_t pi, std::vector<slot_words> head) {
+    for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
+      if (qi == pi) continue;
+      for (const auto& q : plain_phrases[qi]) {
+        if (q.size() >= head.size() && std::equal(head.begin(), head.end(), q.begin())) return;
+      }
+    }
+    if (!prefixes.emplace(pi, head).second) return;
+    phrase_pattern derived;
+    std::string text;
+    for (const auto& slot : head) text += (text.empty() ? "" : " ") + slot.front();
+    derived.body = std::move(head);
+    add(pi, derived, text, true);
+  };
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
     const auto& ps = plain_phrases[pi];
     for (std::size_t a = 0; a < ps.size(); ++a) {
+      if (ps[a].size() >= 3) add_prefix(pi, {ps[a].begin(), ps[a].end() - 1});
       for (std::size_t b = a + 1; b < ps.size(); ++b) {
         std::size_t common = 0;
         while (common < ps[a].size() && common < ps[b].size() && ps[a][common] == ps[b][common]) {
           ++common;
         }
         if (common < 2 || common == ps[a].size() || common == ps[b].size()) continue;
-        const std::vector<slot_words> head(ps[a].begin(), ps[a].begin() + static_cast<long>(common));
-        bool shared = false;
-        for (std::uint32_t qi = 0; qi < plain_phrases.size() && !shared; ++qi) {
-          if (qi == pi) continue;
-          for (const auto& q : plain_phrases[qi]) {
-            if (q.size() >= common && std::equal(head.begin(), head.end(), q.begin())) shared = true;
-          }
-        }
-        if (shared) continue;
-        phrase_pattern derived;
-        derived.body = head;
-        std::string text;
-        for (const auto& slot : head) text += (text.empty() ? "" : " ") + slot.front();
-        add(pi, derived, text, true);
+        add_prefix(pi, {ps[a].begin(), ps[a].begin() + static_cast<long>(common)});
       }
     }
   }
@@ -788,13 +793,20 @@ lexicon::lexicon(const domain& d) {
           phrase[1].front().back() >= '0' && phrase[1].front().back() <= '9') {
         spoken.claim(pi, phrase[0].back().substr(0, 1) + phrase[1].front());
       }
+      // (a numbered name clips too: "class 2" for "classroom 2")
+      const bool numbered = phrase.size() >= 2 && numeric_key(phrase.back().front()) &&
+                            std::all_of(phrase.begin(), phrase.end() - 1,
+                                        [](const slot_words& sl) { return lower_word(sl.back()); });
       if (words_only) {
         if (!is_english_word(initials) && !function_word(initials)) spoken.claim(pi, initials);
         if (phrase.size() == 2) spoken.claim(pi, fused);
+      }
+      if (words_only || numbered) {
         // A long word of the name clipped to its first three to five letters, the rest as
         // written: "med bay" and "medbay" for "medical bay", "info desk".
         for (std::size_t k = 0; k < phrase.size(); ++k) {
           const std::string& w = phrase[k].back();
+          if (!lower_word(w)) continue;
           for (std::size_t len = 3; len <= 5 && len + 2 <= w.size() && w.size() >= 6; ++len) {
             const std::string clipped = w.substr(0, len);
             if (function_word(clipped)) continue;
@@ -803,7 +815,7 @@ lexicon::lexicon(const domain& d) {
               spaced += (j == 0 ? "" : " ") + (j == k ? clipped : phrase[j].back());
             }
             spoken.claim(pi, spaced);
-            if (phrase.size() == 2) {
+            if (phrase.size() == 2 && words_only) {
               spoken.claim(pi, k == 0 ? clipped + phrase[1].back() : phrase[0].back() + clipped);
             }
           }
@@ -819,6 +831,39 @@ lexicon::lexicon(const domain& d) {
         const std::string alone = ordinal.substr(0, ordinal.find(' '));
         if (!others_use(alone, pi)) spoken.claim(pi, std::string(after_article) + alone);
         spoken.claim(pi, std::move(ordinal));
+      }
+    }
+  }
+  // A numbered family says its members alike: with "classroom 1", "classroom 2" and "room 2"
+  // for the second, "room 1" is the first. (Each phrase that ends in its member's number, said
+  // with a sibling's number instead.)
+  auto number_of = [](const std::vector<slot_words>& p) -> std::string {
+    return p.size() >= 2 && numeric_key(p.back().front()) ? p.back().front() : std::string();
+  };
+  auto prefix_of = [](const std::vector<slot_words>& p) {
+    return std::vector<slot_words>(p.begin(), p.end() - 1);
+  };
+  for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
+    for (std::uint32_t qj = 0; qj < plain_phrases.size(); ++qj) {
+      if (qj == pi) continue;
+      bool siblings = false;  // a phrase of each that differs only in the number
+      std::string mine, theirs;
+      for (const auto& p : plain_phrases[pi]) {
+        for (const auto& q : plain_phrases[qj]) {
+          const std::string a = number_of(p), b = number_of(q);
+          if (!a.empty() && !b.empty() && a != b && prefix_of(p) == prefix_of(q)) {
+            siblings = true;
+            mine = a;
+            theirs = b;
+          }
+        }
+      }
+      if (!siblings) continue;
+      for (const auto& p : plain_phrases[pi]) {
+        if (number_of(p) != mine) continue;
+        std::string text;
+        for (const auto& slot : prefix_of(p)) text += slot.back() + " ";
+        spoken.claim(qj, text + theirs);
       }
     }
   }

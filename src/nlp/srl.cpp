@@ -123,7 +123,16 @@ void drop_present_place(const detail::reader& r, labelling& out) {
         });
     if (!kept_there) continue;
     const clause& cl = out.clauses[l.clause];
-    bool you = false, commanded = false;
+    // ("The greenhouse needs watching all day, so remain inside it": the subject of what is
+    // said, the place where the robot is to remain)
+    std::size_t start = cl.first;
+    while (r.is(start, "the") || r.is(start, "a")) ++start;
+    const std::size_t after = l.last;
+    // (but "the bathroom is where you should end up" names the goal)
+    const bool subject = start == l.first && !r.is(after + 1, "where") &&
+                         (detail::is_copula(r.word(after)) || detail::is_modal(r.word(after)) ||
+                          r.is(after, "needs"));
+    bool you = subject, commanded = false;
     for (std::size_t k = cl.first; k < l.first; ++k) {
       you = you || r.is(k, "you") || r.is(k, "you're") || r.is(k, "youre");
       commanded = commanded || (r.verb(k).kind != detail::verb_kind::none && !r.is(k, "need"));

@@ -350,6 +350,14 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
             continue;
           }
         }
+        // "until you've been to the town hall dont go into X": so does a negated imperative.
+        if (w == "do" && r.negator(i + 1) && r.mention(i - 1) >= 0) {
+          const detail::verb_entry v2 = r.verb(i + 2);
+          if (v2.kind != verb_kind::none && detail::base_form(r.word(i + 2)) == r.word(i + 2)) {
+            close(i, link::then, "");
+            continue;
+          }
+        }
         // "if you reached X you may go to Y": the modal clause starts at "you".
         if (w == "you" && detail::is_permission_word(r.word(i + 1)) && r.mention(i - 1) >= 0) {
           close(i, link::then, "");
@@ -370,14 +378,15 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
              (r.is(i + 1, "the") && (r.is(i + 2, "robot") || r.is(i + 2, "drone"))) ||
              // ("… may the reading room be entered")
              r.mention(i + 1) >= 0 || (r.is(i + 1, "the") && r.mention(i + 2) >= 0)) &&
-            (w == "are" || w == "can" || w == "may" || w == "will" || w == "do" || w == "should")) {
+            (w == "are" || w == "can" || w == "may" || w == "will" || w == "do" || w == "should" ||
+             w == "shall")) {
           close(i, link::then, "");
           continue;
         }
         if (conditional_clause && (w == "you" || w == "it" || w == "we") && r.mention(i - 1) >= 0 &&
             (r.is(i + 1, "must") || r.is(i + 1, "should") || r.is(i + 1, "need") ||
-             r.is(i + 1, "have") || r.is(i + 1, "will") || r.is(i + 1, "then") ||
-             r.verb(i + 1).kind != verb_kind::none)) {
+             r.is(i + 1, "shall") || r.is(i + 1, "have") || r.is(i + 1, "has") ||
+             r.is(i + 1, "will") || r.is(i + 1, "then") || r.verb(i + 1).kind != verb_kind::none)) {
           close(i, link::then, "");
           continue;
         }
@@ -538,6 +547,18 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
       if (lk == link::once || lk == link::condition) {
         out.clauses[k].link = link::whenever;
         break;
+      }
+    }
+  }
+  // "On your way to the orchard, swing by the compost heap": the clause after the way to a
+  // place is a stop before it.
+  for (std::size_t c = 0; c + 1 < out.clauses.size(); ++c) {
+    const clause& cl = out.clauses[c];
+    if (out.clauses[c + 1].sentence) continue;
+    for (std::size_t i = cl.first; i + 3 < cl.last; ++i) {
+      if (r.is(i, "on") && (r.is(i + 1, "your") || r.is(i + 1, "the") || r.is(i + 1, "its")) &&
+          r.is(i + 2, "way") && r.is(i + 3, "to") && i == cl.first) {
+        out.clauses[c + 1].first_marked = true;
       }
     }
   }

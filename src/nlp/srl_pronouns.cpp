@@ -84,12 +84,14 @@ void resolve_pronouns(grounding& g) {
     const detail::verb_entry v = detail::lookup_verb(g.tokens[i - 1]);
     // ("wait there" is a pause before what comes next, not staying for good, unless it says
     // so: "wait there for good", "wait there forever".)
-    const bool for_good = i + 1 < g.tokens.size() &&
-                          (g.tokens[i + 1].norm == "forever" || g.tokens[i + 1].norm == "for" ||
-                           g.tokens[i + 1].norm == "permanently" ||
-                           g.tokens[i + 1].norm == "indefinitely" ||
-                           (g.tokens[i + 1].norm == "until" && i + 2 < g.tokens.size() &&
-                            g.tokens[i + 2].norm == "further"));
+    const bool for_good =
+        i + 1 < g.tokens.size() &&
+        (g.tokens[i + 1].norm == "forever" ||
+         (g.tokens[i + 1].norm == "for" && i + 2 < g.tokens.size() &&
+          (g.tokens[i + 2].norm == "good" || g.tokens[i + 2].norm == "ever")) ||
+         g.tokens[i + 1].norm == "permanently" || g.tokens[i + 1].norm == "indefinitely" ||
+         (g.tokens[i + 1].norm == "until" && i + 2 < g.tokens.size() &&
+          g.tokens[i + 2].norm == "further"));
     // (…and "wait there" with no place to go named after it: the plan ends there.)
     if (v.kind == detail::verb_kind::maintain &&
         (std::string_view(v.lemma) != "wait" || for_good || !goal_after(i))) {
@@ -100,7 +102,12 @@ void resolve_pronouns(grounding& g) {
         detail::lookup_verb(g.tokens[i - 2]).kind == detail::verb_kind::maintain) {
       return true;
     }
-    if (is_staying_word(prev) && (w == "there" || w == "here")) return true;
+    // (but "a bunch of returns sitting there" describes what is there)
+    const bool describing = prev.ends_with("ing") && i >= 2 &&
+                            detail::lookup_verb(g.tokens[i - 2]).kind == detail::verb_kind::none &&
+                            g.tokens[i - 2].norm != "keep" && g.tokens[i - 2].norm != "be" &&
+                            g.tokens[i - 2].norm != "remain";
+    if (is_staying_word(prev) && (w == "there" || w == "here") && !describing) return true;
     // "… then home to the hut and stop there": at the end of the plan, staying
     if (prev == "stop" && (w == "there" || w == "here") && !goal_after(i)) return true;
     // "park yourself there", "settle itself here"
@@ -166,7 +173,8 @@ void resolve_pronouns(grounding& g) {
         }
         if (!same_sentence) break;
         const std::string_view b = word_before(x, 1);
-        if (b == "to" || b == "into" || b == "reach" || b == "at") {
+        if (b == "to" || b == "into" || b == "reach" || b == "at" ||
+            (b == "for" && word_before(x, 2) == "make")) {  // ("make for the gate via B")
           last = &x;  // (the new mention still goes in at token i)
           break;
         }

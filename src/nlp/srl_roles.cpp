@@ -218,7 +218,7 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
       const std::size_t sl = said_at;
       bool kept_at = false;
       if ((r.is(sl, "is") || r.is(sl, "are") || r.is(sl, "must") || r.is(sl, "should") ||
-           r.is(sl, "may") || r.is(sl, "can") || r.is(sl, "cannot")) &&
+           r.is(sl, "shall") || r.is(sl, "may") || r.is(sl, "can") || r.is(sl, "cannot")) &&
           q.last_verb == verb_kind::none && !q.destination_prep) {
         const std::size_t a = sl + 1;
         if (r.is(sl, "cannot") || r.is(a, "never") || (r.is(a, "not") && !r.is(a + 1, "only")) ||
@@ -334,6 +334,8 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
         for (std::size_t i = cl.first; i < m.first; ++i) {
           const std::string_view w = r.word(i);
           if (w == "eventually" || w == "ultimately" || w == "finally" ||
+              // "and at the end stay at X", "in the end, settle at X"
+              (w == "end" && r.is(i - 1, "the") && (r.is(i - 2, "at") || r.is(i - 2, "in"))) ||
               (w == "end" && r.is(i + 1, "up")) || w == "settle" || w == "park") {
             lab.eventual = true;
           }

@@ -32,8 +32,8 @@ bool is_copula(std::string_view w) {
          w == "seems" || w == "look" || w == "looks";
 }
 bool is_modal(std::string_view w) {
-  return w == "must" || w == "should" || w == "may" || w == "can" || w == "cannot" ||
-         w == "will" || w == "shall" || w == "has" || w == "have" || w == "needs";
+  return w == "must" || w == "should" || w == "shall" || w == "may" || w == "can" ||
+         w == "cannot" || w == "will" || w == "shall" || w == "has" || w == "have" || w == "needs";
 }
 
 // Words after a place that say it must not be entered: "X is off limits", "X is closed".
@@ -152,6 +152,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       c.maintain = true;  // "always be in X"
     } else if (is_staying_word(w) &&
                (next == "there" || next == "here" || next == "at" || next == "in" ||
+                next == "tight" ||  // "sit tight at X"
                 next == "on" || next == "over" || next == "above" || next == "by" ||
                 next == "inside" || next == "around" || next == "about")) {
       c.maintain = true;  // "hover there", "park here", "keep hovering at X"

@@ -189,6 +189,15 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     return;
   }
   if (norm == "evry") norm = "every";
+  // "stay their." — "their" always has a noun after it; before the end it is "there"
+  if (norm == "their") {
+    std::size_t k = end;
+    while (k < instruction.size() && instruction[k] == ' ') ++k;
+    if (k == instruction.size() || instruction[k] == '.' || instruction[k] == ',' ||
+        instruction[k] == '!' || instruction[k] == '?' || instruction[k] == ';') {
+      norm = "there";
+    }
+  }
   // "everytime" is "every time"
   if (norm == "everytime") {
     out.push_back(make_word(instruction, begin, begin + 5, "every"));
@@ -274,6 +283,12 @@ std::vector<token> tokenize(std::string_view instruction) {
           i = end;
           continue;
         }
+      }
+      // "&" is "and", a word, so that a name written with it is one phrase ("Baker & Sons")
+      if (c == '&' && len == 1) {
+        out.push_back(make_word(instruction, i, end, "and"));
+        i = end;
+        continue;
       }
       // "w/o" is "without".
       std::size_t after_o = 1;

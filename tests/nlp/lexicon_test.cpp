@@ -111,7 +111,9 @@ name = "landmark_1"
   EXPECT_TRUE(std::any_of(derived.begin(), derived.end(), [](const std::string& w) {
     return w.starts_with("the|") && w.ends_with(" 1st");
   }));
-  EXPECT_LE(derived.size(), 9U);
+  // ("landmark" clipped before its number: "lan 1", "land 1", "landm 1")
+  EXPECT_TRUE(derived.contains("land 1"));
+  EXPECT_LE(derived.size(), 12U);
   const auto* room = lex.find("room");
   ASSERT_NE(room, nullptr);
   EXPECT_EQ(lex.users[*room].size(), 2U);

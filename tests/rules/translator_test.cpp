@@ -343,6 +343,7 @@ name = "berth_1"
 name = "berth_2"
 [[proposition]]
 name = "berth_3"
+phrases = ["dock 3"]
 [[proposition]]
 name = "cargo_hold"
 [[proposition]]
@@ -450,6 +451,17 @@ const expectation station_cases[] = {
     {"", "patrol to robot: go to the control station, over", "F control_station"},
     {"", "take the kit to the patrol hut", "F patrol_hut"},
     {"", "Radio room rule: the robot must never enter the galley.", "G !galley"},
+    // a numbered family says its members alike
+    {"", "go to dock 3", "F berth_3"},
+    // "for the keynote" is no "for good"; "shall"; "stay their"; a subject kept
+    {"", "head for the galley and stay there for the briefing", "F G galley"},
+    {"", "the galley shall not be entered until berth 1 has been inspected", "!galley U berth_1"},
+    {"", "go to the sick bay and stay their", "F G sick_bay"},
+    {"", "The galley needs watching all day, so remain inside it.", "G galley"},
+    // "On your way to X, <stop at> Y": Y first
+    {"", "On your way to the galley, swing by the sick bay.", "F (sick_bay & F galley)"},
+    // "&" in a list, "dont" opening a new command after a place
+    {"", "until youve been to berth 1 dont go into the galley", "!galley U berth_1"},
     // an avoided route belongs to the goal of its own clause
     {"", "get to the galley without crossing berth 1 on the way, then go to the sick bay",
      "(!berth_1 U galley) & F (galley & F sick_bay)"},
