@@ -111,8 +111,10 @@ name = "landmark_1"
   EXPECT_TRUE(std::any_of(derived.begin(), derived.end(), [](const std::string& w) {
     return w.starts_with("the|") && w.ends_with(" 1st");
   }));
-  // ("landmark" clipped before its number: "lan 1", "land 1", "landm 1")
-  EXPECT_TRUE(derived.contains("land 1"));
+  // ("landmark" clipped before its number: "lan 1", "landm 1"; not "land 1", a verb of the
+  // function words)
+  EXPECT_TRUE(derived.contains("lan 1"));
+  EXPECT_FALSE(derived.contains("land 1"));
   EXPECT_LE(derived.size(), 12U);
   const auto* room = lex.find("room");
   ASSERT_NE(room, nullptr);
