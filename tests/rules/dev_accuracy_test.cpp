@@ -105,13 +105,49 @@ TEST(new_domains, hospital) { check_hand_written("heldout2/hospital", 0.95); }
 TEST(new_domains, harbour) { check_hand_written("heldout3/harbour", 0.95); }
 TEST(new_domains, home) { check_hand_written("heldout4/home", 0.95); }
 TEST(new_domains, mine) { check_hand_written("heldout5/mine", 0.95); }
-TEST(new_domains, airport) { check_hand_written("heldout6/airport", 0.92); }
+TEST(new_domains, airport) { check_hand_written("heldout6/airport", 0.94); }
 // written this session, scored once before any change for them (office 81.3%, park 74.7%,
 // hotel 79.3%, factory 64.7%); the floors guard what was built after
 TEST(new_domains, office) { check_hand_written("heldout7/office", 0.90); }
-TEST(new_domains, park_without_phrases) { check_hand_written("heldout8/park", 0.90); }
+TEST(new_domains, park_without_phrases) { check_hand_written("heldout8/park", 0.94); }
 TEST(new_domains, hotel) { check_hand_written("heldout9/hotel", 0.94); }
-TEST(new_domains, factory) { check_hand_written("heldout10/factory", 0.86); }
+TEST(new_domains, factory) { check_hand_written("heldout10/factory", 0.90); }
+
+// Written in the fourth session, each scored once before any change made for it (the first
+// look in the comment); the floors sit two points under the figure measured after.
+struct hand_written {
+  const char* set;
+  double floor;
+};
+constexpr hand_written fourth_session[] = {
+    {"heldout11/citydrone", 0.94},     // first look 94.7%
+    {"heldout12/mall", 0.95},          // 78.0%, no phrases
+    {"heldout13/station", 0.96},       // 89.3%
+    {"heldout14/restaurant", 0.96},    // 92.0%
+    {"heldout15/museum", 0.94},        // 96.7%, three examples
+    {"heldout16/ship", 0.98},          // 93.3%, no phrases
+    {"heldout17/zoo", 0.92},           // 92.7%
+    {"heldout18/vfarm", 0.96},         // 94.7%
+    {"heldout19/apartments", 0.94},    // 75.3%
+    {"heldout20/site", 0.93},          // 88.0%
+    {"heldout21/library", 0.91},       // 88.0%
+    {"heldout22/trainstation", 0.97},  // 84.7%
+    {"heldout23/themepark", 0.94},     // 89.3%, no phrases
+    {"heldout24/rover", 0.96},         // 96.0%
+    {"heldout25/golf", 0.96},          // 90.7%
+    {"heldout26/datacenter", 0.94},    // 92.7%
+    {"heldout27/ski", 0.94},           // 83.3%
+    {"heldout28/supermarket", 0.80},   // 74.7%, no phrases
+    {"heldout29/townnames", 0.96},     // 95.3%
+    {"heldout30/plant", 0.94},         // 95.3%
+    {"heldout31/school", 0.92},        // 82.7%
+    {"heldout32/garden", 0.94},        // 94.7%
+    {"heldout33/venue", 0.92},         // 94.7%
+};
+
+TEST(new_domains, fourth_session_worlds) {
+  for (const hand_written& h : fourth_session) check_hand_written(h.set, h.floor);
+}
 
 }  // namespace
 }  // namespace cottl::rules
