@@ -314,6 +314,17 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
           close(i, w == "or" ? link::disj : link::conj, std::string(w));
           continue;
         }
+        // "the archive must be visited and the cafe must be avoided": a new subject and its
+        // verb after "and" open a clause of their own
+        std::size_t k = i + 1;
+        while (r.is(k, "the") || r.is(k, "a") || r.is(k, "an")) ++k;
+        if (w == "and" && r.mention(k) >= 0 && i > current.first && r.mention(i - 1) < 0) {
+          const std::size_t end = mentions[static_cast<std::size_t>(r.mention(k))].last;
+          if (is_modal(r.word(end)) || (is_copula(r.word(end)) && r.is(end + 1, "to"))) {
+            close(i, link::conj, "and");
+            continue;
+          }
+        }
         continue;
       }
       // A bare imperative right after a mention or a moved object starts a new command.

@@ -124,10 +124,10 @@ bool is_always_adverb(std::string_view w) {
 }
 
 bool is_repeat_word(std::string_view w) {
-  static const set s = {"repeatedly", "forever", "continually", "infinitely", "indefinitely",
-                        "periodically", "regularly", "patrol", "patrolling",
-                        "endlessly", "perpetually", "ceaselessly", "nonstop", "cyclically",
-                        "incessantly", "eternally"};
+  static const set s = {"repeatedly",   "forever",     "continually", "infinitely", "indefinitely",
+                        "periodically", "regularly",   "patrol",      "patrolling", "patrolled",
+                        "endlessly",    "perpetually", "ceaselessly", "nonstop",    "cyclically",
+                        "incessantly",  "eternally"};
   if (in(s, w)) return true;
   // A slip in one of the long ones: "repetedly", "continualy", "indefinately".
   if (w.size() < 8) return false;

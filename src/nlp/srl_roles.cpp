@@ -50,6 +50,10 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
           w == "repeat" || w == "repeating" ||
           // "every hour check X", "hourly": a round that comes back
           w == "hourly" || w == "nightly" ||
+          // "every so often", "from time to time", "now and then"
+          (w == "every" && nx == "so" && r.is(i + 2, "often")) ||
+          (w == "time" && r.is(i - 1, "to") && r.is(i - 2, "time") && r.is(i - 3, "from")) ||
+          (w == "now" && nx == "and" && (r.is(i + 2, "then") || r.is(i + 2, "again"))) ||
           ((w == "every" || w == "each") &&
            (nx == "hour" || nx == "minute" || nx == "minutes" || nx == "hours" || nx == "day" ||
             nx == "morning" || nx == "evening" || nx == "night" || nx == "shift" ||
@@ -70,6 +74,14 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
   for (std::size_t c = 1; c < out.clauses.size(); ++c) {
     const bool names = names_in[c];
     if (!names && repeat_clause[c]) repeat_clause[c - 1] = true;
+  }
+  // "Every so often, swing by X", "From time to time, check X": or the one after it, when it
+  // opens the sentence.
+  for (std::size_t c = 0; c + 1 < out.clauses.size(); ++c) {
+    if (!names_in[c] && repeat_clause[c] && (c == 0 || out.clauses[c].sentence) &&
+        !out.clauses[c + 1].sentence) {
+      repeat_clause[c + 1] = true;
+    }
   }
   // A clause without a verb after one that avoids ("stay out of A, and out of B"): the verb
   // is understood.
@@ -101,8 +113,9 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
       while (j > cl.first && (r.is(j - 1, "the") || r.is(j - 1, "a") || r.is(j - 1, "an"))) --j;
       if (j > cl.first) {
         const std::string_view pw = r.word(j - 1);
-        if (pw == "to" || pw == "at" || pw == "into" || pw == "in" || pw == "on" ||
-            pw == "onto" || pw == "towards" || pw == "toward" || pw == "by") {
+        if (pw == "to" || pw == "at" || pw == "into" || pw == "in" || pw == "on" || pw == "via" ||
+            pw == "through" || pw == "past" || pw == "onto" || pw == "towards" || pw == "toward" ||
+            pw == "by") {
           prep_before_prev = pw;
         }
       }
@@ -426,13 +439,17 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
 
   // "until you have visited Y, do not enter X", "... but until you reach Y keep away from X",
   // "Until you've done that, stay away from X": an "until" clause bounds the one after it.
+  // ("Before you've been to aisle 1, do not go into aisle 2" bounds an avoidance the same way)
   for (std::size_t c = 0; c + 1 < out.clauses.size(); ++c) {
-    if (out.clauses[c].link != link::until) continue;
+    // (a "before" clause only when it opens its sentence and the command follows in it)
+    const bool before = out.clauses[c].link == link::before &&
+                        (c == 0 || out.clauses[c].sentence) && !out.clauses[c + 1].sentence;
+    if (out.clauses[c].link != link::until && !before) continue;
     const nlp::link next = out.clauses[c + 1].link;
     if (next != link::then && next != link::none) continue;
     if (next == link::then && !out.clauses[c + 1].cue.empty()) continue;
     for (role_label& lab : out.roles) {
-      if (lab.clause == c + 1 && (lab.role == role::avoid || lab.role == role::stay)) {
+      if (lab.clause == c + 1 && (lab.role == role::avoid || (lab.role == role::stay && !before))) {
         lab.scope = scope::until;
       }
     }

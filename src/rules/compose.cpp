@@ -671,7 +671,8 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
     }
     // "until you have visited A, do not enter X", "but until you reach A keep away from X":
     // the "until" clause comes first.
-    if (c0 >= 1 && l.clauses[c0 - 1].link == nlp::link::until) {
+    if (c0 >= 1 && (l.clauses[c0 - 1].link == nlp::link::until ||
+                    l.clauses[c0 - 1].link == nlp::link::before)) {
       if (auto it = restated.find(c0 - 1); it != restated.end()) return it->second;
       for (std::size_t i = 0; i < goals.size(); ++i) {
         if (goals[i].clause == c0 - 1) return static_cast<int>(i);

@@ -462,6 +462,16 @@ const expectation station_cases[] = {
     {"", "On your way to the galley, swing by the sick bay.", "F (sick_bay & F galley)"},
     // "&" in a list, "dont" opening a new command after a place
     {"", "until youve been to berth 1 dont go into the galley", "!galley U berth_1"},
+    // "before" opening a sentence bounds the command after it; passives joined by "and"
+    {"", "Before you've been to berth 1, do not go into the galley.", "!galley U berth_1"},
+    {"", "don't go into the galley before you've been to berth 1. never enter the sick bay.",
+     "(!galley U berth_1) & G !sick_bay"},
+    {"", "the galley must be visited and the sick bay must be avoided at all times",
+     "F galley & G !sick_bay"},
+    // rounds: a passive patrol, "every so often" opening a sentence, a repeated "via"
+    {"", "The galley and berth 2 are to be patrolled continuously.", "G F galley & G F berth_2"},
+    {"", "Every so often, swing by the sick bay.", "G F sick_bay"},
+    {"", "go to the galley via berth 1 or via berth 2", "F ((berth_1 | berth_2) & F galley)"},
     // an avoided route belongs to the goal of its own clause
     {"", "get to the galley without crossing berth 1 on the way, then go to the sick bay",
      "(!berth_1 U galley) & F (galley & F sick_bay)"},
