@@ -248,6 +248,15 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
     std::erase(w, '\'');
     return w;
   };
+  // "A visitor lost a hat": a modifier of a name after "a" and before no noun is a person or
+  // a thing ("the visitor hut" is the place).
+  if (e.lone_word == detail::entry::lone::modifier && i > 0 &&
+      (tokens[i - 1].norm == "a" || tokens[i - 1].norm == "an") &&
+      (next.empty() || tokens[i + 1].punct || !detail::is_english_noun(tokens[i + 1].lemma) ||
+       (tokens[i + 1].norm != tokens[i + 1].lemma &&
+        detail::is_english_verb(tokens[i + 1].lemma)))) {
+    return false;
+  }
   // A lone word before a number names that number's place, not its own ("class 2" where
   // "class 1" is a phrase of the first classroom).
   if (e.lone_word != detail::entry::lone::none && !next.empty() && next[0] >= '0' &&

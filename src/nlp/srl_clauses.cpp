@@ -450,9 +450,13 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
           grants && (!(r.is(i + 1, "to") || r.is(i + 1, "if") || r.is(i - 1, "is") ||
                        r.is(i - 1, "s") || r.is(i - 1, "be")) ||
                      (!r.is(i + 1, "to") && !r.is(i + 1, "if") && free_choice(cl.first, i)));
-      // ("at no point may the rover go near X": a negated permission forbids)
+      // ("at no point may the rover go near X": a negated permission forbids; "so the
+      // visitors can watch" says what for)
       bool negated = false;
       for (std::size_t k = cl.first; k < i; ++k) negated = negated || r.negator(k);
+      for (std::size_t k = i; k > cl.first && k + 4 > i; --k) {
+        if (r.is(k - 1, "so") && !r.is(k, "you") && !r.is(k, "we")) negated = true;
+      }
       if (detail::is_permission_word(w) && !request && !filler && !negated && !r.is(i + 1, "not") &&
           !r.is(i + 1, "t") && !(i > 0 && (r.negator(i - 1) || r.is(i - 1, "t"))) &&
           r.mention(i) < 0) {

@@ -189,6 +189,7 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     return;
   }
   if (norm == "evry") norm = "every";
+  if (norm == "bak") norm = "back";  // "go bak and forth"
   // "stay their." — "their" always has a noun after it; before the end it is "there"
   if (norm == "their") {
     std::size_t k = end;
