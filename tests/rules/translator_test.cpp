@@ -473,7 +473,7 @@ const expectation station_cases[] = {
     {"", "Every so often, swing by the sick bay.", "G F sick_bay"},
     {"", "go to the galley via berth 1 or via berth 2", "F ((berth_1 | berth_2) & F galley)"},
     // "so the visitors can watch" says what for, not what is allowed; "bak"
-    {"", "fly to the galley and stay there so the crew can watch", "F G galley"},
+    {"", "fly to the galley and stay there so the visitors can watch", "F G galley"},
     {"", "go bak and forth between the galley and the sick bay", "G F galley & G F sick_bay"},
     // an avoided route belongs to the goal of its own clause
     {"", "get to the galley without crossing berth 1 on the way, then go to the sick bay",
