@@ -197,6 +197,8 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
       k == detail::verb_kind::depart) {
     return true;
   }
+  // ("Never the servers.", "not the printers")
+  if (before == "never" || before == "not" || before == "no") return true;
   // ("head for the lifeboats", "make for the stairs")
   if (before == "for" && b > 0 &&
       (tokens[b - 1].norm == "make" ||
@@ -256,6 +258,18 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
        (tokens[i + 1].norm != tokens[i + 1].lemma &&
         detail::is_english_verb(tokens[i + 1].lemma)))) {
     return false;
+  }
+  // "take the mail to reception", "drop the coffee at X": what a carrying verb takes is a
+  // thing, even when its word is a name's modifier (the mail room, the coffee bar)
+  if (e.lone_word == detail::entry::lone::modifier && i >= 2) {
+    const std::string_view det = tokens[i - 1].norm;
+    const detail::verb_kind k = detail::lookup_verb(tokens[i - 2]).kind;
+    if ((det == "the" || det == "this" || det == "that" || det == "my" || det == "your" ||
+         det == "our" || det == "his" || det == "her" || det == "their") &&
+        (k == detail::verb_kind::take || k == detail::verb_kind::carry ||
+         k == detail::verb_kind::put)) {
+      return false;
+    }
   }
   // A lone word before a number names that number's place, not its own ("class 2" where
   // "class 1" is a phrase of the first classroom).
@@ -495,9 +509,18 @@ grounding grounder::ground(std::string_view instruction) const {
       const auto joins = [&] {
         if (after >= n || tokens[after].punct) return false;
         if (generic_place_noun(tokens[after].norm)) return true;
-        // ("the ice cream place or …"; but "… room place the block" is a verb)
-        if (tokens[after].norm == "place" &&
-            (after + 1 == n || tokens[after + 1].punct || coordinator(tokens[after + 1]))) {
+        // ("the ice cream place or …"; but "… room place the block" is a verb). So does a
+        // noun no name uses after a whole name, at the end of a list item: "the duty free shop
+        // or the lounge", "the baby changing room, the exit" (not "the blue colored chair", a
+        // colour and the object).
+        const bool item_ends = after + 1 == n || coordinator(tokens[after + 1]) ||
+                               (tokens[after + 1].punct && tokens[after + 1].norm != ":");
+        if (tokens[after].norm == "place" && item_ends) return true;
+        const std::string key = detail::match_key(tokens[after].lemma);
+        const auto* id = lex.find(key);
+        if (item_ends && !m.best->derived && !detail::function_word(key) &&
+            !detail::numeric_key(key) && (id == nullptr || lex.users[*id].empty()) &&
+            detail::is_english_noun(tokens[after].lemma)) {
           return true;
         }
         if (m.best->lone_word == detail::entry::lone::head) return false;

@@ -134,7 +134,9 @@ void drop_present_place(const detail::reader& r, labelling& out) {
                           r.is(after, "needs"));
     bool you = subject, commanded = false;
     for (std::size_t k = cl.first; k < l.first; ++k) {
-      you = you || r.is(k, "you") || r.is(k, "you're") || r.is(k, "youre");
+      // (or the speaker with it: "We're at the waiting lounge …, please don't leave the lounge")
+      you = you || r.is(k, "you") || r.is(k, "you're") || r.is(k, "youre") || r.is(k, "we're") ||
+            r.is(k, "i'm");
       commanded = commanded || (r.verb(k).kind != detail::verb_kind::none && !r.is(k, "need"));
     }
     if (you && !commanded) dropped.push_back(l.first);

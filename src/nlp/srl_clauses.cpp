@@ -628,6 +628,17 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
       out.clauses[c].permission = true;
     }
   }
+  // "you can go to the tasting room or the bottling line", and nothing else: with no goal
+  // beside it, what is allowed is what is asked.
+  const std::vector<bool> naming = clauses_naming(out);
+  bool all_permitted = false;
+  for (std::size_t c = 0; c < out.clauses.size(); ++c) {
+    if (!naming[c]) continue;
+    if (!out.clauses[c].permission) return;
+    all_permitted = true;
+  }
+  if (!all_permitted) return;
+  for (clause& cl : out.clauses) cl.permission = false;
 }
 
 }  // namespace cottl::nlp::detail

@@ -199,6 +199,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       c.source = true;
       c.source_closed = false;
     }
+    // ("Rule from campus safety: drones must never enter X": a heading's "from" is no source)
+    if (w == ":") c.source = false;
     // "by (first) visiting X": the means of a motion is a waypoint.
     if (w == "by") {
       std::size_t j = i + 1;

@@ -475,6 +475,12 @@ const expectation station_cases[] = {
     // "so the visitors can watch" says what for, not what is allowed; "bak"
     {"", "fly to the galley and stay there so the visitors can watch", "F G galley"},
     {"", "go bak and forth between the galley and the sick bay", "G F galley & G F sick_bay"},
+    // a permission alone is the request; a noun no name uses ends a list item with its name
+    {"", "you can go to the galley or the sick bay", "F (galley | sick_bay)"},
+    {"", "go to the galley kitchen or the sick bay", "F (galley | sick_bay)"},
+    // what a carrying verb takes is a thing; "Never the X." is an avoidance
+    {"", "take the cargo to berth 2", "F berth_2"},
+    {"", "Berth 1 then the galley. Never the sick bay.", "F (berth_1 & F galley) & G !sick_bay"},
     // an avoided route belongs to the goal of its own clause
     {"", "get to the galley without crossing berth 1 on the way, then go to the sick bay",
      "(!berth_1 U galley) & F (galley & F sick_bay)"},
