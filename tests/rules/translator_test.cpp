@@ -8,6 +8,7 @@
 
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "cottl/automata/check.hpp"
@@ -316,21 +317,23 @@ const expectation harbour_cases[] = {
      "F (customs & F (fuel_dock & F north_pier))"},
 };
 
-TEST(rules_translator, new_domain_from_a_file) {
-  auto d = nlp::parse_domain(harbour_toml, "harbour.toml");
+// Every case of a world given as a domain file translates to a formula equivalent to its own.
+void expect_world(const char* toml, const char* file, std::span<const expectation> cases) {
+  auto d = nlp::parse_domain(toml, file);
   ASSERT_TRUE(d) << d.error().what();
   auto t = rules_translator::make(*d);
   ASSERT_TRUE(t) << t.error().what();
-  std::size_t right = 0;
-  for (const expectation& c : harbour_cases) {
+  for (const expectation& c : cases) {
     auto want = ltl::parse_formula(c.formula, d->parse_options());
     ASSERT_TRUE(want) << c.formula;
     const nlp::translation tr = (*t)->translate(c.instruction);
-    const bool ok = tr.value.valid() && equivalent(tr.value, *want);
-    EXPECT_TRUE(ok) << c.instruction << "\n  want " << c.formula << "\n  got  " << tr.text;
-    right += ok ? 1 : 0;
+    EXPECT_TRUE(tr.value.valid() && equivalent(tr.value, *want))
+        << file << ": " << c.instruction << "\n  want " << c.formula << "\n  got  " << tr.text;
   }
-  EXPECT_EQ(right, std::size(harbour_cases));
+}
+
+TEST(rules_translator, new_domain_from_a_file) {
+  expect_world(harbour_toml, "harbour.toml", harbour_cases);
 }
 
 // A second world given only as names: numbered berths, and words that are also verbs.
@@ -487,17 +490,7 @@ const expectation station_cases[] = {
 };
 
 TEST(rules_translator, new_domain_from_names_alone) {
-  auto d = nlp::parse_domain(station_toml, "station.toml");
-  ASSERT_TRUE(d) << d.error().what();
-  auto t = rules_translator::make(*d);
-  ASSERT_TRUE(t) << t.error().what();
-  for (const expectation& c : station_cases) {
-    auto want = ltl::parse_formula(c.formula, d->parse_options());
-    ASSERT_TRUE(want) << c.formula;
-    const nlp::translation tr = (*t)->translate(c.instruction);
-    EXPECT_TRUE(tr.value.valid() && equivalent(tr.value, *want))
-        << c.instruction << "\n  want " << c.formula << "\n  got  " << tr.text;
-  }
+  expect_world(station_toml, "station.toml", station_cases);
 }
 
 TEST(rules_translator, conventions_are_learned_from_examples) {
