@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <set>
 #include <unordered_set>
 
@@ -835,36 +836,40 @@ lexicon::lexicon(const domain& d) {
     }
   }
   // A numbered family says its members alike: with "classroom 1", "classroom 2" and "room 2"
-  // for the second, "room 1" is the first. (Each phrase that ends in its member's number, said
-  // with a sibling's number instead.)
+  // for the second, "room 1" is the first. A family is the propositions with a phrase that
+  // differs only in its number; every way one member is said with its number is said of the
+  // others with theirs. (Grouped by the shared words, so a family of hundreds is no square.)
   auto number_of = [](const std::vector<slot_words>& p) -> std::string {
     return p.size() >= 2 && numeric_key(p.back().front()) ? p.back().front() : std::string();
   };
-  auto prefix_of = [](const std::vector<slot_words>& p) {
-    return std::vector<slot_words>(p.begin(), p.end() - 1);
+  auto words_of = [](const std::vector<slot_words>& p) {
+    std::string text;
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) text += p[k].back() + " ";
+    return text;
   };
+  struct member {
+    std::uint32_t proposition;
+    std::string number;
+  };
+  std::map<std::string, std::vector<member>> families;  // by the words before the number
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
-    for (std::uint32_t qj = 0; qj < plain_phrases.size(); ++qj) {
-      if (qj == pi) continue;
-      bool siblings = false;  // a phrase of each that differs only in the number
-      std::string mine, theirs;
-      for (const auto& p : plain_phrases[pi]) {
-        for (const auto& q : plain_phrases[qj]) {
-          const std::string a = number_of(p), b = number_of(q);
-          if (!a.empty() && !b.empty() && a != b && prefix_of(p) == prefix_of(q)) {
-            siblings = true;
-            mine = a;
-            theirs = b;
-          }
-        }
+    for (const auto& p : plain_phrases[pi]) {
+      if (std::string number = number_of(p); !number.empty()) {
+        families[words_of(p)].push_back({pi, std::move(number)});
       }
-      if (!siblings) continue;
-      for (const auto& p : plain_phrases[pi]) {
-        if (number_of(p) != mine) continue;
-        std::string text;
-        for (const auto& slot : prefix_of(p)) text += slot.back() + " ";
-        spoken.claim(qj, text + theirs);
+    }
+  }
+  for (const auto& [words, members] : families) {
+    if (members.size() < 2) continue;
+    // the other ways the members are said with their numbers ("room " beside "classroom ")
+    std::set<std::string> ways;
+    for (const member& mb : members) {
+      for (const auto& p : plain_phrases[mb.proposition]) {
+        if (number_of(p) == mb.number && words_of(p) != words) ways.insert(words_of(p));
       }
+    }
+    for (const member& mb : members) {
+      for (const std::string& way : ways) spoken.claim(mb.proposition, way + mb.number);
     }
   }
   for (std::uint32_t pi = 0; pi < spoken.of.size(); ++pi) {
