@@ -82,28 +82,39 @@ void drop_cancelled(const detail::reader& r, labelling& out) {
 }
 
 // "The mixer is running, so never go near it", "There's a crowd at the stadium, so never fly
-// over it": a place only spoken of, then avoided by a pronoun, is no goal.
+// over it": a place only spoken of, then avoided, is no goal.
 void drop_described(const detail::reader& r, labelling& out) {
-  const auto& mentions = out.ground.mentions;
   std::vector<std::size_t> dropped;
   for (const role_label& l : out.roles) {
     if (l.role != role::avoid) continue;
-    const int mi = r.mention(l.first);
-    if (mi < 0 || mentions[static_cast<std::size_t>(mi)].phrase != "it") continue;
+    // (by a pronoun, or by name in a later clause: "The dungeon floor is being restored, so
+    // keep out of the dungeon")
     // the antecedent: the last role before it for the same place
     const role_label* before = nullptr;
     for (const role_label& o : out.roles) {
       if (o.last <= l.first && o.proposition == l.proposition) before = &o;
     }
-    if (before == nullptr || (before->role != role::destination && before->role != role::theme)) {
+    if (before == nullptr || before->clause == l.clause ||
+        (before->role != role::destination && before->role != role::theme)) {
       continue;
     }
+    // (spoken of: no verb before it, and a verb of being or a teller in its clause — "is
+    // running", "the chapel's glass", "there's a crowd", "we just sprayed"; "and then the camp"
+    // is a goal)
     const clause& cl = out.clauses[before->clause];
-    bool commanded = false;
+    bool commanded = false, spoken_of = false;
     for (std::size_t k = cl.first; k < before->first; ++k) {
       commanded = commanded || r.verb(k).kind != detail::verb_kind::none;
     }
-    if (!commanded) dropped.push_back(before->first);
+    for (std::size_t k = cl.first; k < cl.last; ++k) {
+      const std::string_view w = r.word(k);
+      spoken_of = spoken_of || detail::is_copula(w) || w == "be" || w == "being" || w == "been" ||
+                  w == "has" || w == "have" || w == "needs" || w.ends_with("'s") ||
+                  w.ends_with("'re") || w == "s" || w == "re" ||
+                  // ("We just sprayed block 2, keep clear of it": told, not asked)
+                  (k < before->first && (w == "we" || w == "they" || w == "i"));
+    }
+    if (!commanded && spoken_of) dropped.push_back(before->first);
   }
   std::erase_if(out.roles, [&](const role_label& l) {
     return std::find(dropped.begin(), dropped.end(), l.first) != dropped.end();

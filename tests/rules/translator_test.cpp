@@ -478,6 +478,11 @@ const expectation station_cases[] = {
     // "so the visitors can watch" says what for, not what is allowed; "bak"
     {"", "fly to the galley and stay there so the visitors can watch", "F G galley"},
     {"", "go bak and forth between the galley and the sick bay", "G F galley & G F sick_bay"},
+    // a place spoken of and then avoided by name is no goal; "and then X" still is
+    {"", "The galley floor is being waxed, so keep out of the galley. Go to berth 2.",
+     "F berth_2 & G !galley"},
+    {"", "Visit berth 1 and then the galley. Don't go in the galley before you've visited berth 1.",
+     "F (berth_1 & F galley) & (!galley U berth_1)"},
     // a permission alone is the request; a noun no name uses ends a list item with its name
     {"", "you can go to the galley or the sick bay", "F (galley | sick_bay)"},
     {"", "go to the galley kitchen or the sick bay", "F (galley | sick_bay)"},
