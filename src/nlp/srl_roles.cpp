@@ -37,7 +37,9 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
           // "again and again", "time and again" (a lone "again" is once more)
           (w == "again" && (r.is(i + 1, "and") || r.is(i - 1, "and"))) ||
           // ("keep going", "keep moving on": carrying on, not a repetition)
-          (w == "keep" && !is_staying_word(nx) && nx != "being" && !carrying_on(i + 1) &&
+          // ("keep watch over X" watches one place)
+          (w == "keep" && !is_staying_word(nx) && nx != "being" && nx != "watch" &&
+           !carrying_on(i + 1) &&
            (r.verb(i + 1).kind != verb_kind::none || (nx.size() > 4 && nx.ends_with("ing")))) ||
           (w == "back" && nx == "and" && r.is(i + 2, "forth")) ||
           // "make rounds of X and Y", "do your rounds"
@@ -160,6 +162,7 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
     if (coordinated) {
       lab.role = prev->role;
       lab.scope = prev->scope;
+      lab.route = prev->route;  // ("without passing A or B on the way": both on the way)
       lab.predicate = prev->predicate;
       lab.coordinated = true;
       lab.disjoined = disjoined;

@@ -144,18 +144,22 @@ constexpr hand_written fourth_session[] = {
     {"heldout32/garden", 0.94},        // 94.7%
     {"heldout33/venue", 0.94},         // 94.7%
     // written after most of the session's changes: first looks 94.0-99.3%
-    {"heldout34/studio", 0.97},     // 99.3%
-    {"heldout35/lab", 0.94},        // 95.3%
-    {"heldout36/reserve", 0.95},    // 95.3%, no phrases
-    {"heldout37/district", 0.94},   // 96.7%
-    {"heldout38/medcampus", 0.95},  // 96.7%
-    {"heldout39/terminal", 0.94},   // 94.0%, no phrases
-    {"heldout40/vineyard", 0.95},   // 96.7%
-    {"heldout41/tower", 0.94},      // 94.7%
-    {"heldout42/apron", 0.93},      // 95.3%
-    {"heldout43/castle", 0.95},     // 95.3%, no phrases
-    {"heldout44/yard", 0.96},       // 98.7%
-    {"heldout45/aquarium", 0.96},   // 98.0%
+    {"heldout34/studio", 0.97},      // 99.3%
+    {"heldout35/lab", 0.94},         // 95.3%
+    {"heldout36/reserve", 0.95},     // 95.3%, no phrases
+    {"heldout37/district", 0.94},    // 96.7%
+    {"heldout38/medcampus", 0.95},   // 96.7%
+    {"heldout39/terminal", 0.94},    // 94.0%, no phrases
+    {"heldout40/vineyard", 0.95},    // 96.7%
+    {"heldout41/tower", 0.94},       // 94.7%
+    {"heldout42/apron", 0.93},       // 95.3%
+    {"heldout43/castle", 0.95},      // 95.3%, no phrases
+    {"heldout44/yard", 0.96},        // 98.7%
+    {"heldout45/aquarium", 0.96},    // 98.0%
+    {"heldout46/ward", 0.93},        // 94.7%
+    {"heldout47/campground", 0.96},  // 98.7%, no phrases
+    {"heldout48/bank", 0.96},        // 98.0%
+    {"heldout49/solar", 0.93},       // 95.3%
 };
 
 TEST(new_domains, fourth_session_worlds) {

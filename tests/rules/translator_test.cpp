@@ -483,6 +483,9 @@ const expectation station_cases[] = {
      "F berth_2 & G !galley"},
     {"", "Visit berth 1 and then the galley. Don't go in the galley before you've visited berth 1.",
      "F (berth_1 & F galley) & (!galley U berth_1)"},
+    // both places of a choice avoided on the way
+    {"", "go to the galley without going through berth 1 or berth 2 on the way",
+     "(!berth_1 & !berth_2) U galley"},
     // a permission alone is the request; a noun no name uses ends a list item with its name
     {"", "you can go to the galley or the sick bay", "F (galley | sick_bay)"},
     {"", "go to the galley kitchen or the sick bay", "F (galley | sick_bay)"},
