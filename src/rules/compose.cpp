@@ -194,12 +194,26 @@ std::vector<bool> response_scope(const nlp::labelling& l, std::size_t w) {
 namespace {
 plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
                                 const conventions& c, const nlp::grounder& g);
+
+/// Beyond a few dozen subgoals an instruction is no planning task a person writes.
+constexpr std::size_t max_subgoals = 40;
 }  // namespace
 
 // A response ("whenever X, go to Y"): G ( X -> what the governed clauses ask ), next to what
 // the other clauses ask.
 plan make_plan(const nlp::labelling& l, const nlp::domain& d, const conventions& c,
                const nlp::grounder& g) {
+  // Far more roles than subgoals can be composed (below): say so before any work, which for a
+  // response would copy the labelling once for each "whenever" in it.
+  if (l.roles.size() > 3 * max_subgoals) {
+    plan p;
+    p.failure = error{errc::limit_exceeded,
+                      "the instruction names " + std::to_string(l.roles.size()) +
+                          " places; the rules translator composes at most " +
+                          std::to_string(max_subgoals) + " subgoals",
+                      "rules"};
+    return p;
+  }
   const std::size_t w = response_clause(l);
   if (w == std::string::npos || c.task_template.valid()) {
     return make_plan_without_response(l, d, c, g);
@@ -819,10 +833,11 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
 
   // Beyond a few dozen subgoals the instruction is not a planning task a person writes, and the
   // check would be slow: answer with an error instead.
-  if (goals.size() + avoids.size() + stays.size() > 40) {
+  if (goals.size() + avoids.size() + stays.size() > max_subgoals) {
     p.failure = error{errc::limit_exceeded,
                       "the instruction has " + std::to_string(goals.size()) +
-                          " subgoals; the rules translator composes at most 40",
+                          " subgoals; the rules translator composes at most " +
+                          std::to_string(max_subgoals),
                       "rules"};
     return p;
   }

@@ -501,6 +501,24 @@ TEST(rules_translator, new_domain_from_names_alone) {
   expect_world(station_toml, "station.toml", station_cases);
 }
 
+// Far more than a planning task: an error that says so, not an answer, whatever the shape.
+TEST(rules_translator, too_many_subgoals_is_an_error) {
+  auto d = nlp::parse_domain(station_toml, "station.toml");
+  ASSERT_TRUE(d) << d.error().what();
+  auto t = rules_translator::make(*d);
+  ASSERT_TRUE(t) << t.error().what();
+  std::string sequence = "go to berth 1", responses;
+  for (int k = 0; k < 50; ++k) sequence += k % 2 ? ", then berth 1" : ", then the galley";
+  for (int k = 0; k < 300; ++k)
+    responses += "whenever you pass the galley go to berth 2 afterwards. ";
+  for (const std::string& text : {sequence, responses}) {
+    const nlp::translation tr = (*t)->translate(text);
+    EXPECT_FALSE(tr.value.valid());
+    ASSERT_TRUE(tr.failure.has_value());
+    EXPECT_EQ(tr.failure->code, errc::limit_exceeded) << tr.failure->message;
+  }
+}
+
 TEST(rules_translator, conventions_are_learned_from_examples) {
   // The same world twice: without examples the natural reading; with examples that write
   // "go to Y, avoiding X" at the goal, the translator adopts that reading.
