@@ -40,7 +40,23 @@ const char* to_string(link l) noexcept {
 
 namespace {
 
-bool sentence_mark(std::string_view w) { return w == "." || w == "!" || w == "?" || w == ";"; }
+// Takes out the roles whose mention starts at one of `firsts`.
+void drop_roles_at(labelling& out, const std::vector<std::size_t>& firsts) {
+  std::erase_if(out.roles, [&](const role_label& l) {
+    return std::find(firsts.begin(), firsts.end(), l.first) != firsts.end();
+  });
+}
+
+// Whether a verb stands in [from, to), other than `except` ("I need you at X").
+bool verb_in(const detail::reader& r, std::size_t from, std::size_t to,
+             std::string_view except = {}) {
+  for (std::size_t k = from; k < to; ++k) {
+    if (r.verb(k).kind != detail::verb_kind::none && (except.empty() || !r.is(k, except))) {
+      return true;
+    }
+  }
+  return false;
+}
 
 // A correction takes back what was said: "Go to A. Belay that, go to B", "go to A, no wait,
 // B", "scratch that"; "cancel the A run" takes back A alone.
@@ -57,7 +73,7 @@ void drop_cancelled(const detail::reader& r, labelling& out) {
       // Back to the start of the sentence, or of the one before when the correction opens
       // its own ("… the cargo hold. No wait, belay that, …").
       std::size_t from = i;
-      while (from > 0 && !sentence_mark(r.word(from - 1))) --from;
+      while (from > 0 && !detail::sentence_mark(r.word(from - 1))) --from;
       bool opens = true;
       for (std::size_t k = from; k < i; ++k) {
         opens = opens && (r.is(k, "no") || r.is(k, "wait") || r.is(k, ",") || r.is(k, "oh") ||
@@ -65,7 +81,7 @@ void drop_cancelled(const detail::reader& r, labelling& out) {
       }
       if (opens && from > 0) {
         --from;
-        while (from > 0 && !sentence_mark(r.word(from - 1))) --from;
+        while (from > 0 && !detail::sentence_mark(r.word(from - 1))) --from;
       }
       std::erase_if(out.roles, [&](const role_label& l) { return l.first >= from && l.last <= i; });
       continue;
@@ -102,10 +118,7 @@ void drop_described(const detail::reader& r, labelling& out) {
     // running", "the chapel's glass", "there's a crowd", "we just sprayed"; "and then the camp"
     // is a goal)
     const clause& cl = out.clauses[before->clause];
-    bool commanded = false, spoken_of = false;
-    for (std::size_t k = cl.first; k < before->first; ++k) {
-      commanded = commanded || r.verb(k).kind != detail::verb_kind::none;
-    }
+    bool spoken_of = false;
     for (std::size_t k = cl.first; k < cl.last; ++k) {
       const std::string_view w = r.word(k);
       spoken_of = spoken_of || detail::is_copula(w) || w == "be" || w == "being" || w == "been" ||
@@ -114,11 +127,9 @@ void drop_described(const detail::reader& r, labelling& out) {
                   // ("We just sprayed block 2, keep clear of it": told, not asked)
                   (k < before->first && (w == "we" || w == "they" || w == "i"));
     }
-    if (!commanded && spoken_of) dropped.push_back(before->first);
+    if (spoken_of && !verb_in(r, cl.first, before->first)) dropped.push_back(before->first);
   }
-  std::erase_if(out.roles, [&](const role_label& l) {
-    return std::find(dropped.begin(), dropped.end(), l.first) != dropped.end();
-  });
+  drop_roles_at(out, dropped);
 }
 
 // "You're at the post office now. Remain there.", "I need you at the front desk. Please don't
@@ -143,25 +154,22 @@ void drop_present_place(const detail::reader& r, labelling& out) {
     const bool subject = start == l.first && !r.is(after + 1, "where") &&
                          (detail::is_copula(r.word(after)) || detail::is_modal(r.word(after)) ||
                           r.is(after, "needs"));
-    bool you = subject, commanded = false;
+    bool you = subject;
     for (std::size_t k = cl.first; k < l.first; ++k) {
       // (or the speaker with it: "We're at the waiting lounge …, please don't leave the lounge")
       you = you || r.is(k, "you") || r.is(k, "you're") || r.is(k, "youre") || r.is(k, "we're") ||
             r.is(k, "i'm");
-      commanded = commanded || (r.verb(k).kind != detail::verb_kind::none && !r.is(k, "need"));
     }
-    if (you && !commanded) dropped.push_back(l.first);
+    if (you && !verb_in(r, cl.first, l.first, "need")) dropped.push_back(l.first);
   }
-  std::erase_if(out.roles, [&](const role_label& l) {
-    return std::find(dropped.begin(), dropped.end(), l.first) != dropped.end();
-  });
+  drop_roles_at(out, dropped);
 }
 
 // "Security rule: …", "Kitchen notice: …": a place named in a heading is no goal.
 void drop_headings(const detail::reader& r, labelling& out) {
   std::size_t sentence = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {
-    if (sentence_mark(r.word(i))) sentence = i + 1;
+    if (detail::sentence_mark(r.word(i))) sentence = i + 1;
     if (detail::heading_at(r, sentence, i)) {
       std::erase_if(out.roles,
                     [&](const role_label& l) { return l.first >= sentence && l.last <= i; });

@@ -119,6 +119,11 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
         current.cue = kept_cue + (current.cue.empty() ? "" : " " + current.cue);
       }
     };
+    // The token after the place that opens a subject at k (past an article), or n.
+    auto subject_end = [&](std::size_t k) {
+      while (r.is(k, "the") || r.is(k, "a") || r.is(k, "an")) ++k;
+      return r.mention(k) < 0 ? n : mentions[static_cast<std::size_t>(r.mention(k))].last;
+    };
     for (std::size_t i = 0; i < n; ++i) {
       if (r.mention(i) >= 0 || aside[i]) continue;
       const std::string_view w = r.word(i);
@@ -156,10 +161,8 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
         // the subject of a new clause ("…, radiology must not be entered") does not.
         // (also after "and" or "but": "…, and the medical bay must be avoided")
         auto subject_at = [&](std::size_t k) {
-          while (r.is(k, "the") || r.is(k, "a") || r.is(k, "an")) ++k;
-          if (r.mention(k) < 0) return false;
-          const std::size_t end = mentions[static_cast<std::size_t>(r.mention(k))].last;
-          return is_copula(r.word(end)) || is_modal(r.word(end));
+          const std::size_t end = subject_end(k);
+          return end != n && (is_copula(r.word(end)) || is_modal(r.word(end)));
         };
         std::size_t after = i + 1;
         while (r.is(after, "the") || r.is(after, "a") || r.is(after, "an")) ++after;
@@ -316,14 +319,11 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
         }
         // "the archive must be visited and the cafe must be avoided": a new subject and its
         // verb after "and" open a clause of their own
-        std::size_t k = i + 1;
-        while (r.is(k, "the") || r.is(k, "a") || r.is(k, "an")) ++k;
-        if (w == "and" && r.mention(k) >= 0 && i > current.first && r.mention(i - 1) < 0) {
-          const std::size_t end = mentions[static_cast<std::size_t>(r.mention(k))].last;
-          if (is_modal(r.word(end)) || (is_copula(r.word(end)) && r.is(end + 1, "to"))) {
-            close(i, link::conj, "and");
-            continue;
-          }
+        if (const std::size_t end = subject_end(i + 1);
+            w == "and" && end != n && i > current.first && r.mention(i - 1) < 0 &&
+            (is_modal(r.word(end)) || (is_copula(r.word(end)) && r.is(end + 1, "to")))) {
+          close(i, link::conj, "and");
+          continue;
         }
         continue;
       }
@@ -433,8 +433,11 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
     for (std::size_t i = cl.first; i < cl.last; ++i) {
       if (r.negator(i)) neg = true;
     }
+    bool negator_seen = false;  // a negator in [cl.first, i)
     for (std::size_t i = cl.first; i < cl.last; ++i) {
       const std::string_view w = r.word(i);
+      bool negated = negator_seen;
+      negator_seen = negator_seen || r.negator(i);
       // ("can you take a look at X", "could you go to X": a request, not a permission)
       // ("could the rover make its way to X?": a modal that opens a question asks)
       const bool request = (w == "can" || w == "could" || w == "would") &&
@@ -452,8 +455,6 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
                      (!r.is(i + 1, "to") && !r.is(i + 1, "if") && free_choice(cl.first, i)));
       // ("at no point may the rover go near X": a negated permission forbids; "so the
       // visitors can watch" says what for)
-      bool negated = false;
-      for (std::size_t k = cl.first; k < i; ++k) negated = negated || r.negator(k);
       for (std::size_t k = i; k > cl.first && k + 4 > i; --k) {
         if (r.is(k - 1, "so") && !r.is(k, "you") && !r.is(k, "we")) negated = true;
       }
@@ -568,13 +569,11 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
   // "On your way to the orchard, swing by the compost heap": the clause after the way to a
   // place is a stop before it.
   for (std::size_t c = 0; c + 1 < out.clauses.size(); ++c) {
-    const clause& cl = out.clauses[c];
-    if (out.clauses[c + 1].sentence) continue;
-    for (std::size_t i = cl.first; i + 3 < cl.last; ++i) {
-      if (r.is(i, "on") && (r.is(i + 1, "your") || r.is(i + 1, "the") || r.is(i + 1, "its")) &&
-          r.is(i + 2, "way") && r.is(i + 3, "to") && i == cl.first) {
-        out.clauses[c + 1].first_marked = true;
-      }
+    const std::size_t i = out.clauses[c].first;
+    if (!out.clauses[c + 1].sentence && i + 3 < out.clauses[c].last && r.is(i, "on") &&
+        (r.is(i + 1, "your") || r.is(i + 1, "the") || r.is(i + 1, "its")) && r.is(i + 2, "way") &&
+        r.is(i + 3, "to")) {
+      out.clauses[c + 1].first_marked = true;
     }
   }
   // "Inspect X, but only after Y", "Only after Y may you enter X": X must wait for Y.
@@ -630,10 +629,9 @@ void split_clauses(const reader& r, const std::vector<bool>& aside, labelling& o
   }
   // "you can go to the tasting room or the bottling line", and nothing else: with no goal
   // beside it, what is allowed is what is asked.
-  const std::vector<bool> naming = clauses_naming(out);
   bool all_permitted = false;
   for (std::size_t c = 0; c < out.clauses.size(); ++c) {
-    if (!naming[c]) continue;
+    if (!names_in[c]) continue;
     if (!out.clauses[c].permission) return;
     all_permitted = true;
   }

@@ -13,6 +13,10 @@
 namespace cottl::nlp::detail {
 
 bool is_stop_word(std::string_view w);
+/// ".", "!", "?", ";": the end of a sentence.
+inline bool sentence_mark(std::string_view w) {
+  return w == "." || w == "!" || w == "?" || w == ";";
+}
 /// Verbs of staying put, base or -ing form ("keep hovering at X", "park there").
 bool is_staying_word(std::string_view w);
 /// What follows a subject: "X is / was / got / seems …".
@@ -50,30 +54,26 @@ class reader {
     // "stop by X", "swing past X", "pop into X": a visit (but "never stop visiting" is not).
     const std::string_view w = g_.tokens[i].norm;
     // "no wait, …", "oh wait": a correction, not a pause.
-    if (w == "wait" && i > 0 && (g_.tokens[i - 1].norm == "no" || g_.tokens[i - 1].norm == "oh")) {
-      return {};
-    }
+    if (w == "wait" && i > 0 && (word(i - 1) == "no" || word(i - 1) == "oh")) return {};
     // "report to X", "report back to X": going there.
-    const std::string_view nx = i + 1 < size() ? std::string_view(g_.tokens[i + 1].norm) : "";
+    const std::string_view nx = word(i + 1);
     if ((w == "stop" || w == "swing" || w == "pop" || w == "stopping" || w == "swinging") &&
         visit_particle(nx)) {
       static const detail::verb_entry visit{verb_kind::motion, "stop", "reach-51.8"};
       return visit;
     }
-    // "traverse to X", "cross over to X": going there (a verb of passing names a waypoint
-    // only when it has an object).
-    if (nx == "to" || nx == "towards" || nx == "toward") {
-      const detail::verb_entry v = detail::lookup_verb(g_.tokens[i]);
-      if (v.kind == verb_kind::traverse) {
-        static const detail::verb_entry go{verb_kind::motion, "go", "reach-51.8"};
-        return go;
-      }
-    }
     if ((w == "report" || w == "reporting") && (nx == "to" || nx == "back")) {
       static const detail::verb_entry go{verb_kind::motion, "report", "reach-51.8"};
       return go;
     }
-    return detail::lookup_verb(g_.tokens[i]);
+    const detail::verb_entry v = detail::lookup_verb(g_.tokens[i]);
+    // "traverse to X", "cross over to X": going there (a verb of passing names a waypoint
+    // only when it has an object).
+    if (v.kind == verb_kind::traverse && (nx == "to" || nx == "towards" || nx == "toward")) {
+      static const detail::verb_entry go{verb_kind::motion, "go", "reach-51.8"};
+      return go;
+    }
+    return v;
   }
   // A negator, including the split contraction "don t" / "isn t".
   [[nodiscard]] bool negator(std::size_t i) const {

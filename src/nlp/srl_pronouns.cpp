@@ -4,12 +4,6 @@
 
 namespace cottl::nlp::detail {
 
-namespace {
-
-bool sentence_mark(std::string_view w) { return w == "." || w == "!" || w == "?" || w == ";"; }
-
-}  // namespace
-
 // Pronouns for the place named last: "through it", "past it" (a waypoint), "stay there",
 // "remain here", "stay put", "never leave it" (where one already is).
 void resolve_pronouns(grounding& g) {

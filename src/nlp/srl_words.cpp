@@ -32,8 +32,8 @@ bool is_copula(std::string_view w) {
          w == "seems" || w == "look" || w == "looks";
 }
 bool is_modal(std::string_view w) {
-  return w == "must" || w == "should" || w == "shall" || w == "may" || w == "can" ||
-         w == "cannot" || w == "will" || w == "shall" || w == "has" || w == "have" || w == "needs";
+  return w == "must" || w == "should" || w == "may" || w == "can" || w == "cannot" || w == "will" ||
+         w == "shall" || w == "has" || w == "have" || w == "needs";
 }
 
 // Words after a place that say it must not be entered: "X is off limits", "X is closed".
@@ -128,8 +128,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     if (w == "never" && !is_stop_word(r.word(i + 1))) c.neg = true;
     const detail::verb_entry v = r.verb(i);
     const std::string_view next = r.word(i + 1);
-    // ("stay out of X", but "stay out there" is staying)
-    // ("stay well clear of X", "keep far away from X")
+    // ("stay well clear of X", "keep far away from X"; "stay out of X", but "stay out there"
+    // is staying)
     const bool intensified = (next == "well" || next == "far" || next == "right") &&
                              (r.is(i + 2, "clear") || r.is(i + 2, "away"));
     const bool away = next == "away" || next == "clear" || next == "off" || intensified ||

@@ -183,13 +183,10 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
     return;
   }
   // Text-message spellings of the words that carry structure: "can u go", "u r in X", "stay
-  // ther".
-  if (norm == "ther") {
-    out.push_back(make_word(instruction, begin, end, "there"));
-    return;
-  }
-  if (norm == "evry") norm = "every";
-  if (norm == "bak") norm = "back";  // "go bak and forth"
+  // ther", "evry time", "go bak and forth".
+  static const std::unordered_map<std::string_view, std::string_view> texting = {
+      {"u", "you"}, {"ya", "you"}, {"ther", "there"}, {"evry", "every"}, {"bak", "back"}};
+  if (const auto it = texting.find(norm); it != texting.end()) norm = std::string(it->second);
   // "stay their." — "their" always has a noun after it; before the end it is "there"
   if (norm == "their") {
     std::size_t k = end;
@@ -203,10 +200,6 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
   if (norm == "everytime") {
     out.push_back(make_word(instruction, begin, begin + 5, "every"));
     out.push_back(make_word(instruction, begin + 5, end, "time"));
-    return;
-  }
-  if (norm == "u" || norm == "ya") {
-    out.push_back(make_word(instruction, begin, end, "you"));
     return;
   }
   if (norm == "r" && !out.empty() && out.back().norm == "you") {
