@@ -166,5 +166,18 @@ TEST(new_domains, fourth_session_worlds) {
   for (const hand_written& h : fourth_session) check_hand_written(h.set, h.floor);
 }
 
+// Written in the fifth session by helpers who had not read the code, each scored once on
+// arrival (the first look in the comment).
+constexpr hand_written fifth_session[] = {
+    {"heldout50/platform", 0.84},  // 86.7%
+    {"heldout51/stadium", 0.66},   // 68.0%, no phrases
+    {"heldout52/cruise", 0.80},    // 82.7%
+    {"heldout53/garden", 0.62},    // 64.0%, no phrases
+};
+
+TEST(new_domains, fifth_session_worlds) {
+  for (const hand_written& h : fifth_session) check_hand_written(h.set, h.floor);
+}
+
 }  // namespace
 }  // namespace cottl::rules
