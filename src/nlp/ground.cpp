@@ -5,6 +5,8 @@
 #include "cottl/nlp/ground.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "english.hpp"
@@ -401,9 +403,175 @@ std::vector<std::string> grounding::propositions() const {
   return out;
 }
 
+namespace {
+
+// The places whose names share a word ("gate" of gate_1 and gate_2, "stand" of home_stand and
+// away_stand), and each place's name as tokens, for spelling out "both gates".
+struct families {
+  std::unordered_map<std::string, std::vector<std::uint32_t>> by_word;
+  std::vector<std::vector<token>> names;
+
+  explicit families(const lexicon& lex) {
+    for (std::uint32_t p = 0; p < lex.propositions.size(); ++p) {
+      std::string spaced = lex.propositions[p];
+      std::replace(spaced.begin(), spaced.end(), '_', ' ');
+      names.push_back(tokenize(spaced));
+      for (const token& t : names.back()) {
+        const std::string key = detail::match_key(t.lemma);
+        if (key.size() < 2 || detail::function_word(key) || detail::numeric_key(key)) continue;
+        auto& members = by_word[key];
+        if (members.empty() || members.back() != p) members.push_back(p);
+      }
+    }
+    std::erase_if(by_word, [](const auto& kv) { return kv.second.size() < 2; });
+  }
+};
+
+// A quantifier over a family: where its words start and end, the family's noun, how the places
+// join, and how many places it says there are (0: any number).
+struct quantified {
+  std::size_t first = 0;  // the first word replaced
+  std::size_t noun = 0;
+  bool disjoint = false;
+  std::size_t count = 0;
+};
+
+// "both (the) gates", "either gate", "either of the gates", "one of the (two) rocks", "each
+// gate", "every gate", "each of the gates", "all (of) (the) (four) arrays", "the three blocks".
+std::optional<quantified> quantifier_at(const std::vector<token>& tokens, std::size_t i) {
+  const std::size_t n = tokens.size();
+  auto word = [&](std::size_t k) {
+    return k < n ? std::string_view(tokens[k].norm) : std::string_view();
+  };
+  auto count_at = [&](std::size_t k) -> std::size_t {
+    const std::string_view w = word(k);
+    if (w.size() != 1 || w[0] < '2' || w[0] > '9') return 0;
+    return static_cast<std::size_t>(w[0] - '0');
+  };
+  quantified q;
+  std::size_t k = i;
+  const std::string_view w = word(i);
+  bool plural = true;
+  if (w == "both") {
+    q.first = i + 1;  // "both" stays: "both gate 1 and gate 2"
+    q.count = 2;
+    k = i + 1;
+    if (word(k) == "of") ++k;
+    if (word(k) == "the") ++k;
+  } else if (w == "either" || w == "each" || w == "every" || w == "one" || w == "1") {
+    q.disjoint = w == "either" || w == "one" || w == "1";
+    if (w == "either") q.count = 2;
+    q.first = w == "either" ? i + 1 : i;
+    k = i + 1;
+    if (word(k) == "of" && word(k + 1) == "the") {
+      k += 2;
+      q.first = i;
+    } else if (w == "one" || w == "1") {
+      return std::nullopt;
+    } else {
+      plural = false;
+    }
+    if (const std::size_t c = count_at(k); c != 0 && plural) {
+      q.count = c;
+      ++k;
+    }
+  } else if (w == "all") {
+    q.first = i;
+    k = i + 1;
+    if (word(k) == "of") ++k;
+    if (word(k) == "the") ++k;
+    if (const std::size_t c = count_at(k); c != 0) {
+      q.count = c;
+      ++k;
+    }
+  } else if (w == "the" || w == "these" || w == "those") {
+    q.count = count_at(i + 1);
+    if (q.count == 0) return std::nullopt;
+    q.first = i + 1;
+    k = i + 2;
+  } else {
+    return std::nullopt;
+  }
+  if (k >= n || tokens[k].punct) return std::nullopt;
+  const bool is_plural = tokens[k].norm != tokens[k].lemma;
+  if (is_plural != plural) return std::nullopt;
+  q.noun = k;
+  return q;
+}
+
+// "both gates" is "both gate 1 and gate 2", "either kiosk" "either kiosk 1 or kiosk 2", "the
+// three blocks" "the block 1, block 2 and block 3": a quantifier over the places whose names
+// share a noun, when it says as many places as the family has, is their list. Followed by the
+// places' names ("both halls, A and B") it is only their heading and stays as it is.
+std::vector<token> spell_out_families(const families& fam, std::vector<token> tokens) {
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::optional<quantified> q = quantifier_at(tokens, i);
+    if (!q) continue;
+    const token& noun = tokens[q->noun];
+    const auto it = fam.by_word.find(detail::match_key(noun.lemma));
+    if (it == fam.by_word.end()) continue;
+    const std::vector<std::uint32_t>& members = it->second;
+    if (q->count != 0 && q->count != members.size()) continue;
+    // A noun that goes on is one place ("either apartment 2b", "both gate keepers"); a family
+    // whose places are all named later in the sentence is only their heading ("both halls, A
+    // and B", "both rocks need sampling, alpha and bravo").
+    const auto names_member = [&](std::size_t at, std::uint32_t p) {
+      const std::string key = detail::match_key(tokens[at].lemma);
+      return std::any_of(fam.names[p].begin(), fam.names[p].end(), [&](const token& t) {
+        return detail::match_key(t.lemma) == key && t.norm != noun.lemma;
+      });
+    };
+    std::size_t a = q->noun + 1;
+    const auto code = [](const std::string& w) {  // "A", "2b": a letter or a number names one
+      return (w.size() == 1 && w[0] >= 'A' && w[0] <= 'Z') ||
+             std::any_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (a < tokens.size() && !tokens[a].punct &&
+        (code(tokens[a].text) || fam.by_word.contains(detail::match_key(tokens[a].lemma)) ||
+         std::any_of(members.begin(), members.end(),
+                     [&](std::uint32_t p) { return names_member(a, p); }))) {
+      continue;
+    }
+    std::size_t end = a;
+    while (end < tokens.size() && !sentence_end(tokens[end])) ++end;
+    const bool all_named = std::all_of(members.begin(), members.end(), [&](std::uint32_t p) {
+      for (std::size_t at = a; at < end; ++at) {
+        if (!tokens[at].punct && names_member(at, p)) return true;
+      }
+      return false;
+    });
+    if (all_named) continue;
+    std::vector<token> list;
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      if (m != 0) {
+        token join;
+        join.text = join.norm = join.lemma =
+            m + 1 < members.size() ? "," : (q->disjoint ? "or" : "and");
+        join.punct = join.norm == ",";
+        list.push_back(std::move(join));
+      }
+      for (token t : fam.names[members[m]]) list.push_back(std::move(t));
+    }
+    for (token& t : list) {
+      t.begin = noun.begin;
+      t.end = noun.end;
+    }
+    const auto first = tokens.begin() + static_cast<std::ptrdiff_t>(q->first);
+    const auto last = tokens.begin() + static_cast<std::ptrdiff_t>(q->noun + 1);
+    const std::size_t at = q->first;
+    tokens.erase(first, last);
+    tokens.insert(tokens.begin() + static_cast<std::ptrdiff_t>(at), list.begin(), list.end());
+    i = at + list.size() - 1;
+  }
+  return tokens;
+}
+
+}  // namespace
+
 struct grounder::impl {
-  explicit impl(const domain& d) : lex(d) {}
+  explicit impl(const domain& d) : lex(d), fam(lex) {}
   lexicon lex;
+  families fam;
 };
 
 grounder::grounder(const domain& d) : impl_(std::make_unique<impl>(d)) {}
@@ -414,7 +582,7 @@ grounder& grounder::operator=(grounder&&) noexcept = default;
 grounding grounder::ground(std::string_view instruction) const {
   const lexicon& lex = impl_->lex;
   grounding g;
-  g.tokens = tokenize(instruction);
+  g.tokens = spell_out_families(impl_->fam, tokenize(instruction));
   const std::vector<token>& tokens = g.tokens;
   const std::size_t n = tokens.size();
   std::vector<candidates> cand(n);

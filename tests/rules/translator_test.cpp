@@ -495,6 +495,17 @@ const expectation station_cases[] = {
     // an avoided route belongs to the goal of its own clause
     {"", "get to the galley without crossing berth 1 on the way, then go to the sick bay",
      "(!berth_1 U galley) & F (galley & F sick_bay)"},
+    // a quantifier over the places whose names share a noun is their list
+    {"", "check all three berths", "F berth_1 & F berth_2 & F berth_3"},
+    {"", "either station, then the galley", "F ((control_station | charging_station) & F galley)"},
+    {"", "patrol both stations", "G F control_station & G F charging_station"},
+    {"", "keep away from the two stations", "G !control_station & G !charging_station"},
+    {"", "one of the berths, then the sick bay", "F ((berth_1 | berth_2 | berth_3) & F sick_bay)"},
+    {"", "visit each of the stations", "F control_station & F charging_station"},
+    // ... but not a name that goes on, nor a heading of names that follow
+    {"", "either berth 3 or the galley", "F (berth_3 | galley)"},
+    {"", "visit both stations, the control station and the charging station",
+     "F control_station & F charging_station"},
 };
 
 TEST(rules_translator, new_domain_from_names_alone) {
