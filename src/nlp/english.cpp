@@ -50,6 +50,7 @@ struct wordnet {
   word_set words;  ///< one-word lemmas and irregular forms of every part of speech
   noun_index nouns;
   word_set verbs;
+  std::unordered_map<std::string, std::string, word_hash, std::equal_to<>> plurals;  ///< noun.exc
 };
 
 // The offsets of the first two senses on an index.noun line:
@@ -89,6 +90,11 @@ wordnet load_wordnet() {
       std::string w = line.substr(0, line.find(' '));
       if (name == "index.noun") wn.nouns.emplace(w, first_senses(line));
       if (name == "index.verb") wn.verbs.insert(w);
+      if (name == "noun.exc") {
+        const std::size_t sp = line.find(' ');
+        if (sp != std::string::npos)
+          wn.plurals.emplace(w, line.substr(sp + 1, line.find(' ', sp + 1) - sp - 1));
+      }
       if (w.find('_') != std::string::npos || w.find('-') != std::string::npos) continue;
       wn.words.insert(std::move(w));
     }
@@ -115,19 +121,48 @@ bool is_english_noun(std::string_view lemma) { return loaded().nouns.contains(le
 
 bool is_english_verb(std::string_view lemma) { return loaded().verbs.contains(lemma); }
 
+std::string singular_noun(std::string_view w) {
+  const auto it = loaded().plurals.find(w);
+  return it == loaded().plurals.end() ? std::string(w) : it->second;
+}
+
+namespace {
+
+std::mutex data_mutex;
+
+// The synset record at a byte offset of data.noun; the caller holds data_mutex.
+std::string synset_at(long offset) {
+  static std::ifstream data(wordnet_dir() + "/data.noun");
+  data.clear();
+  data.seekg(offset);
+  std::string line;
+  if (!std::getline(data, line)) line.clear();
+  return line;
+}
+
+}  // namespace
+
+bool names_a_being(std::string_view lemma) {
+  const auto it = loaded().nouns.find(lemma);
+  if (it == loaded().nouns.end() || it->second[0] == 0) return false;
+  const std::lock_guard lock(data_mutex);
+  const std::string line = synset_at(it->second[0]);
+  // synset_offset lex_filenum ...: person 18, animal 5, plant 20, food 13, body 8, group 14
+  const std::size_t sp = line.find(' ');
+  if (sp == std::string::npos) return false;
+  const int file = std::atoi(line.c_str() + sp + 1);
+  return file == 18 || file == 5 || file == 20 || file == 13 || file == 8 || file == 14;
+}
+
 std::vector<std::string> place_synonyms(std::string_view lemma) {
   std::vector<std::string> out;
   const auto it = loaded().nouns.find(lemma);
   if (it == loaded().nouns.end()) return out;
-  static std::mutex data_mutex;
   const std::lock_guard lock(data_mutex);
-  static std::ifstream data(wordnet_dir() + "/data.noun");
   for (const long offset : it->second) {
     if (offset == 0) continue;
-    data.clear();
-    data.seekg(offset);
-    std::string line;
-    if (!std::getline(data, line)) continue;
+    const std::string line = synset_at(offset);
+    if (line.empty()) continue;
     // synset_offset lex_filenum ss_type w_cnt (word lex_id)...
     std::vector<std::string> f;
     std::size_t at = 0;
@@ -174,6 +209,8 @@ std::vector<std::string> everyday_synonyms(std::string_view lemma) {
       {"charging_station", "charger", "charging_dock", "charging_point", "charging_pad"},
       {"infirmary", "sick_bay", "medical_bay", "first_aid_room", "first_aid"},
       {"bedroom", "bunk_room", "sleeping_quarters", "dormitory", "dorm"},
+      {"changing_room", "dressing_room", "locker_room", "changing_rooms", "dressing_rooms",
+       "locker_rooms"},
   };
   std::vector<std::string> out;
   for (const auto& group : groups) {

@@ -15,6 +15,8 @@ namespace cottl::nlp::detail {
 /// True for a lemma WordNet lists as a noun ("camp", "stairwell", "fire_tower").
 [[nodiscard]] bool is_english_noun(std::string_view lemma);
 
+/// A noun's singular by WordNet's exceptions ("cacti" -> "cactus"); the word itself otherwise.
+[[nodiscard]] std::string singular_noun(std::string_view w);
 /// True for a lemma WordNet lists as a verb ("fall", "camp").
 [[nodiscard]] bool is_english_verb(std::string_view lemma);
 
@@ -25,6 +27,9 @@ namespace cottl::nlp::detail {
 /// more only; empty without WordNet.
 [[nodiscard]] std::vector<std::string> place_synonyms(std::string_view lemma);
 
+/// True when a noun's first sense is a person, an animal, a plant, a food, a body part or a
+/// group (WordNet's files for them): "fans", "staff", "palm", "orchid" name no place.
+[[nodiscard]] bool names_a_being(std::string_view lemma);
 /// Everyday words for the same kind of room or facility that WordNet files under different
 /// senses: "bathroom" and "loo" for "restroom", "front door" for "entrance", "car park" for
 /// "garage". Words joined by '_'; built in, so the same with or without WordNet.

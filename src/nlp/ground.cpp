@@ -222,6 +222,11 @@ bool coordinator(const token& t) {
 // its place at token i.
 bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::size_t i) {
   const token& t = tokens[i];
+  if (e.located) {
+    const std::string_view before = i > 0 ? std::string_view(tokens[i - 1].norm) : "";
+    return located_after(tokens, i) || detail::is_path_preposition(before) || before == "to" ||
+           before == "at" || before == "near" || before == "into" || before == "towards";
+  }
   if (!e.context.empty()) {
     // Read after an article ("the camp" of "campsite"), it is not the first noun of a compound
     // itself ("the water tower").
@@ -245,6 +250,15 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
        next == "there" || next == "here" || next == "at" || next == "in" || next == "on" ||
        next == "over" || next == "up" || next == "off" || next == "back" || next == "tight" ||
        next == "your")) {
+    return false;
+  }
+  // A word of a name that is a verb's particle after a verb is the particle: "stay away" with
+  // an away stand, "come back" with a back office.
+  if (e.lone_word != detail::entry::lone::none && i > 0 &&
+      detail::lookup_verb(tokens[i - 1]).kind != detail::verb_kind::none &&
+      (written == "away" || written == "back" || written == "out" || written == "off" ||
+       written == "up" || written == "down" || written == "over" || written == "home" ||
+       written == "around")) {
     return false;
   }
   // (a possessive written without its apostrophe is the name still: "st marys")

@@ -193,6 +193,46 @@ std::string ordinal_form(const std::vector<slot_words>& phrase) {
   return out;
 }
 
+// What a description says of the place it names, by match keys: the noun phrases of one to
+// three words after an article ("the tropical glasshouse", "a tap", "the reception desk"), and
+// all its content words ("palms", "medical", "cctv").
+struct description_words {
+  std::vector<std::vector<std::string>> phrases;
+  std::set<std::string> words;
+};
+
+description_words read_description(std::string_view text) {
+  description_words out;
+  const std::vector<token> tokens = tokenize(text);
+  // (irregular plurals by WordNet: "cacti")
+  auto key_of = [&](std::size_t k) {
+    const std::string& lemma = tokens[k].lemma;
+    return match_key(is_english_noun(lemma) ? lemma : singular_noun(lemma));
+  };
+  auto content = [&](std::size_t k) {
+    if (k >= tokens.size() || tokens[k].punct) return false;
+    const std::string key = key_of(k);
+    return key.size() >= 2 && !function_word(key) && !numeric_key(key);
+  };
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    if (content(k)) out.words.insert(key_of(k));
+    const std::string_view w = tokens[k].norm;
+    if (w != "the" && w != "a" && w != "an" && w != "its" && w != "their") continue;
+    std::size_t end = k + 1;
+    while (end < tokens.size() && !tokens[end].punct && generic_adjective(key_of(end))) ++end;
+    const std::size_t first = end;
+    // (a plural ends a noun phrase: "where the directors meet")
+    while (content(end) && (end == first || tokens[end - 1].norm == tokens[end - 1].lemma)) ++end;
+    if (end == first || end - first > 3) continue;
+    const std::string head = key_of(end - 1);
+    if (!is_english_noun(head) && is_english_word(head)) continue;
+    std::vector<std::string> phrase;
+    for (std::size_t j = first; j < end; ++j) phrase.push_back(key_of(j));
+    out.phrases.push_back(std::move(phrase));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string match_key(std::string_view lemma) {
@@ -496,7 +536,8 @@ lexicon::lexicon(const domain& d) {
   // initials ("qc" for quality control), its words run together ("paintshop"), a long word
   // clipped ("med bay", "info desk"), a room number spoken ("three ten", "two oh four"), a
   // numbered name with an ordinal ("the third table"). Each only where no other proposition
-  // claims it.
+  // claims it, and not of words all used by other names ("dressing room" is the changing rooms
+  // beside a control room, "room" alone is no one's).
   auto others_use = [&](const std::string& w, std::uint32_t pi) {
     const auto it = word_users.find(w);
     return it != word_users.end() &&
@@ -657,7 +698,8 @@ lexicon::lexicon(const domain& d) {
       const auto words = word_keys(text);
       if (!synonyms.sole(syn) || words.empty() ||
           (words.size() == 1 && (function_word(words[0]) || single_words[pi].contains(words[0]))) ||
-          std::any_of(words.begin(), words.end(), [&](const std::string& w) { return others_use(w, pi); })) {
+          std::all_of(words.begin(), words.end(),
+                      [&](const std::string& w) { return others_use(w, pi); })) {
         continue;
       }
       // (a word that is also a verb names the place after an article or a preposition: "the
@@ -672,6 +714,107 @@ lexicon::lexicon(const domain& d) {
       if (others_use(head, pi) || synonyms.users.contains(head)) continue;
       if (auto compiled = compile_phrase(std::string(after_article) + head); compiled) {
         add(pi, *compiled, head, true);
+      }
+    }
+  }
+  // What a proposition's description says of its place, when it names the place ("The tool
+  // shed where ...", "Glasshouse 1, the tropical glasshouse with the palms and orchids"), in
+  // its own words where no other description or name uses them: its other noun phrases
+  // ("tropical glasshouse", "reception desk", initials "ccr" of "central control room"), a
+  // noun of it where one goes ("fill up at the tap", "down at the touchline"), a word of it
+  // before the name's head noun ("palm house", "medical room", "cctv room"), and a place noun
+  // of it after the name's modifier ("away end").
+  {
+    std::vector<description_words> said(d.propositions.size());
+    std::unordered_map<std::string, std::vector<std::uint32_t>> said_by;
+    std::set<std::string> everywhere;  // the domain's own words ("stadium", "ship")
+    for (const std::string& w : read_description(d.description).words) everywhere.insert(w);
+    for (const std::string& w : word_keys(d.name)) everywhere.insert(w);
+    for (std::uint32_t pi = 0; pi < d.propositions.size(); ++pi) {
+      description_words dw = read_description(d.propositions[pi].description);
+      const bool names_it = std::any_of(
+          dw.words.begin(), dw.words.end(),
+          [&](const std::string& w) { return plain_words[pi].contains(w) && !numeric_key(w); });
+      if (!names_it) continue;
+      for (const std::string& w : dw.words) said_by[w].push_back(pi);
+      said[pi] = std::move(dw);
+    }
+    auto own_word = [&](const std::string& w, std::uint32_t pi) {
+      if (plain_words[pi].contains(w)) return true;
+      const auto it = said_by.find(w);
+      return it != said_by.end() && it->second.size() == 1 && !others_use(w, pi) &&
+             !everywhere.contains(w);
+    };
+    claims described(d.propositions.size()), where_one_goes(d.propositions.size());
+    for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
+      for (const auto& phrase : said[pi].phrases) {
+        if (!std::all_of(phrase.begin(), phrase.end(),
+                         [&](const std::string& w) { return own_word(w, pi); })) {
+          continue;
+        }
+        std::string text, joined, initials;
+        for (const std::string& w : phrase) {
+          text += (text.empty() ? "" : " ") + w;
+          joined += (joined.empty() ? "" : "_") + w;
+          initials += w[0];
+        }
+        if (phrase.size() == 1) {
+          if (!plain_words[pi].contains(phrase[0]) && !names_a_being(phrase[0])) {
+            where_one_goes.claim(pi, text);
+          }
+          continue;
+        }
+        described.claim(pi, text);
+        for (const std::string& syn : everyday_synonyms(joined)) {
+          std::string spaced = syn;
+          std::replace(spaced.begin(), spaced.end(), '_', ' ');
+          described.claim(pi, spaced);
+        }
+        if (phrase.size() == 3 && lower_word(initials) && !is_english_word(initials)) {
+          described.claim(pi, initials);
+        }
+      }
+      std::vector<std::string> heads;
+      std::vector<std::string> modifiers;
+      for (const auto& phrase : plain_phrases[pi]) {
+        // (the head noun of a numbered name is before its number: "glasshouse" of "glasshouse 1")
+        const bool numbered = phrase.size() >= 2 && numeric_key(phrase.back().front());
+        const std::string& head = phrase[phrase.size() - (numbered ? 2 : 1)].front();
+        if (function_word(head) || numeric_key(head)) continue;
+        heads.push_back(head);
+        if (phrase.size() == 2 && !numbered && !function_word(phrase[0].front())) {
+          modifiers.push_back(phrase[0].front());
+        }
+        // (a compound's last noun: "house" of "glasshouse")
+        for (std::size_t k = 3; k + 3 <= head.size(); ++k) {
+          if (is_english_noun(head.substr(0, k)) && is_english_noun(head.substr(k))) {
+            heads.push_back(head.substr(k));
+            break;
+          }
+        }
+      }
+      for (const std::string& w : said[pi].words) {
+        if (plain_words[pi].contains(w) || !own_word(w, pi) || w.size() < 3 || !lower_word(w))
+          continue;
+        for (const std::string& head : heads) described.claim(pi, w + " " + head);
+      }
+      for (const auto& phrase : said[pi].phrases) {
+        const std::string& noun = phrase.back();
+        if (plain_words[pi].contains(noun) || !own_word(noun, pi) || names_a_being(noun)) continue;
+        for (const std::string& m : modifiers) described.claim(pi, m + " " + noun);
+      }
+    }
+    for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
+      for (const std::string& text : described.of[pi]) {
+        if (!described.sole(text)) continue;
+        if (auto compiled = compile_phrase(text); compiled) add(pi, *compiled, text, true);
+      }
+      for (const std::string& text : where_one_goes.of[pi]) {
+        if (!where_one_goes.sole(text)) continue;
+        if (auto compiled = compile_phrase(text); compiled) {
+          add(pi, *compiled, text, true);
+          entries.back().located = true;
+        }
       }
     }
   }

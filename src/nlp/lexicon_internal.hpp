@@ -63,6 +63,9 @@ struct entry {
   std::string phrase;
   std::size_t window = context_window;
   bool derived = false;  ///< a lone distinctive word taken from a longer phrase
+  /// A noun of the proposition's description: it names the place only where one goes ("at
+  /// the tap", "to the touchline"), not as a thing ("take the tap").
+  bool located = false;
   /// A lone word that ends its phrase ("station" of "dish station"), or only modifies
   /// ("host" of "host stand").
   enum class lone { none, head, modifier } lone_word = lone::none;

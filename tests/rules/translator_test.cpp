@@ -512,6 +512,54 @@ TEST(rules_translator, new_domain_from_names_alone) {
   expect_world(station_toml, "station.toml", station_cases);
 }
 
+// A world whose places are described, not given phrases: what a description says of the
+// place it names is how people say it.
+constexpr const char* glasshouses_toml = R"toml(
+name = "gardens"
+syntax = "infix"
+description = "A watering robot in a botanical garden."
+[[proposition]]
+name = "glasshouse_1"
+description = "Glasshouse 1, the tropical glasshouse with the palms."
+[[proposition]]
+name = "glasshouse_2"
+description = "Glasshouse 2, the arid glasshouse with the cacti."
+[[proposition]]
+name = "refill_point"
+description = "The refill point, a standpipe with a tap."
+[[proposition]]
+name = "tool_shed"
+description = "The tool shed where the gardeners keep the hoses."
+[[proposition]]
+name = "first_aid_room"
+description = "The first aid room where the medical staff work."
+[[proposition]]
+name = "control_room"
+description = "The control room with the CCTV screens."
+[[proposition]]
+name = "changing_rooms"
+)toml";
+
+const expectation glasshouse_cases[] = {
+    // a word of the description before the name's head noun, or its compound's last noun
+    {"", "water the palm house, then the cactus house", "F (glasshouse_1 & F glasshouse_2)"},
+    {"", "stay away from the tropical house", "G !glasshouse_1"},
+    {"", "go to the arid glasshouse", "F glasshouse_2"},
+    {"", "go to the medical room", "F first_aid_room"},
+    {"", "avoid the cctv room and go to the tool shed", "F tool_shed & G !control_room"},
+    // a noun of the description where one goes, not as a thing carried
+    {"", "fill up at the tap", "F refill_point"},
+    {"", "take a hose to the tool shed", "F tool_shed"},
+    // everyday words for a room
+    {"", "check the dressing rooms", "F changing_rooms"},
+    // a family of the names
+    {"", "patrol both glasshouses", "G F glasshouse_1 & G F glasshouse_2"},
+};
+
+TEST(rules_translator, new_domain_from_descriptions) {
+  expect_world(glasshouses_toml, "gardens.toml", glasshouse_cases);
+}
+
 // Far more than a planning task: an error that says so, not an answer, whatever the shape.
 TEST(rules_translator, too_many_subgoals_is_an_error) {
   auto d = nlp::parse_domain(station_toml, "station.toml");
