@@ -637,6 +637,16 @@ lexicon::lexicon(const domain& d) {
       for (const auto& slot : phrase) {
         for (std::string& form : spoken_numbers(slot.front())) spoken.claim(pi, std::move(form));
       }
+      // A name that ends in where it is, a numbered place, says so before or after: "deck 7
+      // cabins" and "cabins on deck 7" for "cabins deck 7".
+      if (numbered && phrase.size() >= 3) {
+        const std::string locator = phrase[phrase.size() - 2].back() + " " + phrase.back().front();
+        std::string what;
+        for (std::size_t k = 0; k + 2 < phrase.size(); ++k)
+          what += (what.empty() ? "" : " ") + phrase[k].back();
+        spoken.claim(pi, locator + " " + what);
+        spoken.claim(pi, what + " on|at|in|of " + locator);
+      }
       if (std::string ordinal = ordinal_form(phrase); !ordinal.empty()) {
         // (and the ordinal alone after an article, unless another name says it: "head over to
         // the 3rd" on a course of numbered holes, but not in a building whose floors are

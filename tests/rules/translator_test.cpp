@@ -367,6 +367,8 @@ name = "charging_station"
 name = "locker_2c"
 [[proposition]]
 name = "patrol_hut"
+[[proposition]]
+name = "cabins_deck_7"
 )toml";
 
 const expectation station_cases[] = {
@@ -502,6 +504,9 @@ const expectation station_cases[] = {
     {"", "keep away from the two stations", "G !control_station & G !charging_station"},
     {"", "one of the berths, then the sick bay", "F ((berth_1 | berth_2 | berth_3) & F sick_bay)"},
     {"", "visit each of the stations", "F control_station & F charging_station"},
+    // a name that ends in where it is says it before or after
+    {"", "go to the deck 7 cabins, then the galley", "F (cabins_deck_7 & F galley)"},
+    {"", "report to the cabins on deck seven", "F cabins_deck_7"},
     // ... but not a name that goes on, nor a heading of names that follow
     {"", "either berth 3 or the galley", "F (berth_3 | galley)"},
     {"", "visit both stations, the control station and the charging station",
