@@ -165,6 +165,48 @@ void drop_present_place(const detail::reader& r, labelling& out) {
   drop_roles_at(out, dropped);
 }
 
+// The one addressed by a radio call or a message: "Drone, ...", "... to robot:".
+bool addressee(std::string_view w) {
+  return w == "robot" || w == "drone" || w == "rover" || w == "bot" || w == "unit" || w == "uav" ||
+         w == "agv" || w == "copter" || w == "vehicle";
+}
+
+// "Drone, CCR. Head to the helideck.", "Drone, the CCR here.", "Control to robot: ...",
+// "Robot, this is Dave at gate 2.": where a call comes from is no goal.
+void drop_callers(const detail::reader& r, labelling& out) {
+  std::vector<std::size_t> dropped;
+  for (const role_label& l : out.roles) {
+    std::size_t start = l.first;
+    if (r.is(start - 1, "the")) --start;
+    const std::string_view after = r.word(l.last);
+    const bool ends =
+        after.empty() || detail::sentence_mark(after) || after == "," || after == ":" ||
+        (after == "here" && l.last + 1 >= r.size()) ||
+        (after == "here" && (detail::sentence_mark(r.word(l.last + 1)) || r.is(l.last + 1, ",")));
+    // (a call sign after the one called, with more said after it: "Drone, the helideck." alone
+    // is an order)
+    const bool called = start >= 2 && r.is(start - 1, ",") && addressee(r.word(start - 2)) &&
+                        (start == 2 || detail::sentence_mark(r.word(start - 3))) && ends &&
+                        std::any_of(out.roles.begin(), out.roles.end(),
+                                    [&](const role_label& o) { return o.first > l.last; });
+    const bool here = after == "here" && ends;
+    const bool to_whom = after == "to" && addressee(r.word(l.last + 1)) &&
+                         (start == 0 || detail::sentence_mark(r.word(start - 1)));
+    // ("this is Dave at gate 2", "it's Tom in the nursery": a name, then where it is)
+    const auto named = [&](std::size_t k) {
+      const std::string& text = out.ground.tokens[k].text;
+      return !text.empty() && text[0] >= 'A' && text[0] <= 'Z' && r.mention(k) < 0;
+    };
+    const bool from_whom =
+        start >= 3 && (r.is(start - 1, "at") || r.is(start - 1, "in") || r.is(start - 1, "from")) &&
+        named(start - 2) &&
+        (r.is(start - 3, "it's") || (start >= 4 && r.is(start - 3, "is") &&
+                                     (r.is(start - 4, "this") || r.is(start - 4, "it"))));
+    if (called || here || to_whom || from_whom) dropped.push_back(l.first);
+  }
+  drop_roles_at(out, dropped);
+}
+
 // "Security rule: …", "Kitchen notice: …": a place named in a heading is no goal.
 void drop_headings(const detail::reader& r, labelling& out) {
   std::size_t sentence = 0;
@@ -214,6 +256,7 @@ labelling role_labeller::label(std::string_view instruction) const {
   drop_described(r, out);
   drop_present_place(r, out);
   drop_headings(r, out);
+  drop_callers(r, out);
   return out;
 }
 

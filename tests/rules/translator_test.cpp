@@ -507,6 +507,12 @@ const expectation station_cases[] = {
     // a name that ends in where it is says it before or after
     {"", "go to the deck 7 cabins, then the galley", "F (cabins_deck_7 & F galley)"},
     {"", "report to the cabins on deck seven", "F cabins_deck_7"},
+    // where a call comes from is no goal; a call of a place alone is the order
+    {"", "Robot, galley. Go to berth 2, over.", "F berth_2"},
+    {"", "Galley to robot: berth 1 then the sick bay.", "F (berth_1 & F sick_bay)"},
+    {"", "Robot, the galley here. Head to berth 3.", "F berth_3"},
+    {"", "Robot, this is Ana at the galley. Come to berth 1.", "F berth_1"},
+    {"", "Robot, the galley.", "F galley"},
     // ... but not a name that goes on, nor a heading of names that follow
     {"", "either berth 3 or the galley", "F (berth_3 | galley)"},
     {"", "visit both stations, the control station and the charging station",
