@@ -173,6 +173,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout51/stadium", 0.66},   // 68.0%, no phrases
     {"heldout52/cruise", 0.80},    // 82.7%
     {"heldout53/garden", 0.62},    // 64.0%, no phrases
+    // written after the families, descriptions, reordered names and call signs
+    {"heldout54/brewery", 0.78},     // 80.7%
+    {"heldout55/waterworks", 0.80},  // 82.7%, no phrases
+    {"heldout56/dealer", 0.90},      // 92.7%
+    {"heldout57/backstage", 0.76},   // 78.0%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
