@@ -224,8 +224,18 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   const token& t = tokens[i];
   if (e.located) {
     const std::string_view before = i > 0 ? std::string_view(tokens[i - 1].norm) : "";
-    return located_after(tokens, i) || detail::is_path_preposition(before) || before == "to" ||
-           before == "at" || before == "near" || before == "into" || before == "towards";
+    const bool capitals =
+        t.text.size() == 2 &&
+        std::all_of(t.text.begin(), t.text.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+    // (or in a list: "between sl and sr", "sl first then sr")
+    const std::string_view next = i + 1 < tokens.size() ? std::string_view(tokens[i + 1].norm) : "";
+    const bool listed =
+        e.body.size() == 1 && e.phrase.size() == 2 &&
+        (before == "and" || before == "or" || before == "then" || before == "between" ||
+         (i == 0 && (next == "first" || next == "then" || next == "and")));
+    return capitals || listed || located_after(tokens, i) || detail::is_path_preposition(before) ||
+           before == "to" || before == "at" || before == "near" || before == "into" ||
+           before == "towards";
   }
   if (!e.context.empty()) {
     // Read after an article ("the camp" of "campsite"), it is not the first noun of a compound
@@ -448,6 +458,7 @@ struct quantified {
   std::size_t noun = 0;
   bool disjoint = false;
   std::size_t count = 0;
+  bool plural = true;  // "both gates", not "either gate"
 };
 
 // "both (the) gates", "either gate", "either of the gates", "one of the (two) rocks", "each
@@ -507,9 +518,8 @@ std::optional<quantified> quantifier_at(const std::vector<token>& tokens, std::s
     return std::nullopt;
   }
   if (k >= n || tokens[k].punct) return std::nullopt;
-  const bool is_plural = tokens[k].norm != tokens[k].lemma;
-  if (is_plural != plural) return std::nullopt;
   q.noun = k;
+  q.plural = plural;
   return q;
 }
 
@@ -519,21 +529,43 @@ std::optional<quantified> quantifier_at(const std::vector<token>& tokens, std::s
 // places' names ("both halls, A and B") it is only their heading and stays as it is.
 std::vector<token> spell_out_families(const families& fam, std::vector<token> tokens) {
   for (std::size_t i = 0; i < tokens.size(); ++i) {
-    const std::optional<quantified> q = quantifier_at(tokens, i);
+    std::optional<quantified> q = quantifier_at(tokens, i);
     if (!q) continue;
+    // The family's noun, after the words all its names share: "both settling tanks", "either
+    // filter bed".
+    // (the places whose names have all those words: "dressing room" beside a green room)
+    std::vector<std::uint32_t> members;
+    for (std::size_t k = q->noun; k < tokens.size() && k < q->noun + 3 && !tokens[k].punct; ++k) {
+      const auto it = fam.by_word.find(detail::match_key(tokens[k].lemma));
+      if (it == fam.by_word.end()) break;
+      std::vector<std::uint32_t> shared;
+      for (const std::uint32_t p : it->second) {
+        if (k == q->noun || std::find(members.begin(), members.end(), p) != members.end()) {
+          shared.push_back(p);
+        }
+      }
+      if (shared.size() < 2) break;
+      members = std::move(shared);
+      q->noun = k;
+    }
     const token& noun = tokens[q->noun];
-    const auto it = fam.by_word.find(detail::match_key(noun.lemma));
-    if (it == fam.by_word.end()) continue;
-    const std::vector<std::uint32_t>& members = it->second;
+    const bool plural = noun.norm != noun.lemma && noun.norm.ends_with('s');
+    if (members.empty() || plural != q->plural) continue;
     if (q->count != 0 && q->count != members.size()) continue;
     // A noun that goes on is one place ("either apartment 2b", "both gate keepers"); a family
     // whose places are all named later in the sentence is only their heading ("both halls, A
     // and B", "both rocks need sampling, alpha and bravo").
+    const auto shared_word = [&](const std::string& key) {
+      return std::all_of(members.begin(), members.end(), [&](std::uint32_t p) {
+        return std::any_of(fam.names[p].begin(), fam.names[p].end(),
+                           [&](const token& t) { return detail::match_key(t.lemma) == key; });
+      });
+    };
     const auto names_member = [&](std::size_t at, std::uint32_t p) {
       const std::string key = detail::match_key(tokens[at].lemma);
-      return std::any_of(fam.names[p].begin(), fam.names[p].end(), [&](const token& t) {
-        return detail::match_key(t.lemma) == key && t.norm != noun.lemma;
-      });
+      return !shared_word(key) &&
+             std::any_of(fam.names[p].begin(), fam.names[p].end(),
+                         [&](const token& t) { return detail::match_key(t.lemma) == key; });
     };
     std::size_t a = q->noun + 1;
     const auto code = [](const std::string& w) {  // "A", "2b": a letter or a number names one

@@ -116,6 +116,16 @@ std::vector<std::string> word_keys(std::string_view text) {
   return out;
 }
 
+// Two-letter words of everyday English that are no initials ("am", "ok", "ex").
+bool common_two_letter_word(std::string_view w) {
+  static const std::unordered_set<std::string_view> words = {
+      "am", "pm", "ok", "ad", "ex", "id", "ma", "pa", "oh", "ah", "hi", "ow", "ox",
+      "yo", "us", "we", "me", "he", "be", "do", "so", "to", "of", "by", "an", "if",
+      "is", "it", "my", "no", "on", "or", "up", "as", "at", "go", "in", "tv", "uh",
+      "um", "eh", "ha", "lo", "ur", "en", "mr", "ms", "dr", "st", "im", "em", "ya"};
+  return words.contains(w);
+}
+
 // Context patterns of derived phrases: right after an article, or an article or a preposition.
 constexpr std::string_view after_article = "the|a|an|this|that|these|those ...1 ";
 constexpr std::string_view after_article_or_preposition =
@@ -544,6 +554,7 @@ lexicon::lexicon(const domain& d) {
            std::any_of(it->second.begin(), it->second.end(), [&](std::uint32_t q) { return q != pi; });
   };
   claims synonyms(d.propositions.size()), spoken(d.propositions.size());
+  std::set<std::string> two_letters;  // initials of two letters
   std::vector<std::vector<std::string>> parts_of(d.propositions.size());
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
     std::set<std::string> names, written;
@@ -610,9 +621,21 @@ lexicon::lexicon(const domain& d) {
       const bool numbered = phrase.size() >= 2 && numeric_key(phrase.back().front()) &&
                             std::all_of(phrase.begin(), phrase.end() - 1,
                                         [](const slot_words& sl) { return lower_word(sl.back()); });
-      if (words_only) {
-        if (!is_english_word(initials) && !function_word(initials)) spoken.claim(pi, initials);
-        if (phrase.size() == 2) spoken.claim(pi, fused);
+      // (two letters WordNet lists are mostly abbreviations themselves: "sr" for stage right)
+      if (words_only && !function_word(initials) &&
+          (!is_english_word(initials) ||
+           (initials.size() == 2 && !common_two_letter_word(initials)))) {
+        spoken.claim(pi, initials);
+        if (initials.size() == 2) two_letters.insert(initials);
+      }
+      if (words_only && phrase.size() == 2) spoken.claim(pi, fused);
+      if (numbered && phrase.size() >= 3) {
+        // ("dr1" and "dr 1" for "dressing room 1"; "tank 1" for "settling tank 1")
+        const std::string& number = phrase.back().front();
+        const std::string letters = initials.substr(0, initials.size() - 1);
+        spoken.claim(pi, letters + number);
+        spoken.claim(pi, letters + " " + number);
+        spoken.claim(pi, phrase[phrase.size() - 2].back() + " " + number);
       }
       if (words_only || numbered) {
         // A long word of the name clipped to its first three to five letters, the rest as
@@ -697,7 +720,11 @@ lexicon::lexicon(const domain& d) {
   for (std::uint32_t pi = 0; pi < spoken.of.size(); ++pi) {
     for (const std::string& text : spoken.of[pi]) {
       if (!spoken.sole(text)) continue;
-      if (auto compiled = compile_phrase(text); compiled) add(pi, *compiled, text, true);
+      if (auto compiled = compile_phrase(text); compiled) {
+        add(pi, *compiled, text, true);
+        // (two letters are a place only where one goes, or in capitals: "to sl", "SR")
+        entries.back().located = two_letters.contains(text);
+      }
     }
   }
   for (std::uint32_t pi = 0; pi < synonyms.of.size(); ++pi) {

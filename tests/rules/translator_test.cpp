@@ -549,6 +549,14 @@ name = "control_room"
 description = "The control room with the CCTV screens."
 [[proposition]]
 name = "changing_rooms"
+[[proposition]]
+name = "settling_tank_1"
+[[proposition]]
+name = "settling_tank_2"
+[[proposition]]
+name = "stage_left"
+[[proposition]]
+name = "stage_right"
 )toml";
 
 const expectation glasshouse_cases[] = {
@@ -563,8 +571,15 @@ const expectation glasshouse_cases[] = {
     {"", "take a hose to the tool shed", "F tool_shed"},
     // everyday words for a room
     {"", "check the dressing rooms", "F changing_rooms"},
-    // a family of the names
+    // a family of the names, said with the words they share
     {"", "patrol both glasshouses", "G F glasshouse_1 & G F glasshouse_2"},
+    {"", "check either settling tank, then the tool shed",
+     "F ((settling_tank_1 | settling_tank_2) & F tool_shed)"},
+    // a numbered name by its head noun or its initials; two letters where one goes
+    {"", "go to tank 2 then ST1", "F (settling_tank_2 & F settling_tank_1)"},
+    {"", "shuttle between sl and sr", "G F stage_left & G F stage_right"},
+    {"", "SR first, then the tool shed", "F (stage_right & F tool_shed)"},
+    {"", "the tool shed, sl is busy", "F tool_shed"},
 };
 
 TEST(rules_translator, new_domain_from_descriptions) {
