@@ -178,6 +178,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout55/waterworks", 0.80},  // 82.7%, no phrases
     {"heldout56/dealer", 0.90},      // 92.7%
     {"heldout57/backstage", 0.76},   // 78.0%, no phrases
+    // written after the first two batches' changes
+    {"heldout58/depot", 0.87},         // 89.3%
+    {"heldout59/sportscentre", 0.89},  // 91.3%, no phrases
+    {"heldout60/cinema", 0.79},        // 81.3%
+    {"heldout61/recycling", 0.86},     // 88.7%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
