@@ -447,6 +447,23 @@ struct families {
         if (members.empty() || members.back() != p) members.push_back(p);
       }
     }
+    // (and the other words a numbered place is said with: "fermenter" of "fermenter 1" for
+    // tank_1, and of "fermenter 2" derived for tank_2)
+    for (const entry& e : lex.entries) {
+      if (!e.context.empty() || e.body.size() < 2 || e.proposition == detail::ignored ||
+          !detail::numeric_key(lex.keys[e.body.back().front()])) {
+        continue;
+      }
+      for (std::size_t k = 0; k + 1 < e.body.size(); ++k) {
+        const std::string& key = lex.keys[e.body[k].front()];
+        if (key.size() < 2 || detail::function_word(key) || detail::numeric_key(key)) continue;
+        auto& members = by_word[key];
+        if (std::find(members.begin(), members.end(), e.proposition) == members.end()) {
+          members.push_back(e.proposition);
+          std::sort(members.begin(), members.end());
+        }
+      }
+    }
     std::erase_if(by_word, [](const auto& kv) { return kv.second.size() < 2; });
   }
 };

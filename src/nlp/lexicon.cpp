@@ -209,6 +209,8 @@ std::string ordinal_form(const std::vector<slot_words>& phrase) {
 struct description_words {
   std::vector<std::vector<std::string>> phrases;
   std::set<std::string> words;
+  /// A noun phrase said with a number: "the first fermentation vessel", "Fermentation tank 1".
+  std::vector<std::pair<std::vector<std::string>, std::string>> numbered;
 };
 
 description_words read_description(std::string_view text) {
@@ -224,9 +226,38 @@ description_words read_description(std::string_view text) {
     const std::string key = key_of(k);
     return key.size() >= 2 && !function_word(key) && !numeric_key(key);
   };
+  auto digits = [](const std::string& key) {
+    std::string d;
+    for (const char c : key) {
+      if (c < '0' || c > '9') break;
+      d += c;
+    }
+    return d;
+  };
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     if (content(k)) out.words.insert(key_of(k));
+    // ("Fermentation tank 1, the first fermentation vessel")
+    if ((k == 0 || tokens[k - 1].punct) && content(k)) {
+      std::size_t end = k;
+      while (content(end) && end < k + 3) ++end;
+      if (end < tokens.size() && !tokens[end].punct && numeric_key(key_of(end)) &&
+          !digits(key_of(end)).empty() && digits(key_of(end)) == key_of(end)) {
+        std::vector<std::string> phrase;
+        for (std::size_t j = k; j < end; ++j) phrase.push_back(key_of(j));
+        out.numbered.emplace_back(std::move(phrase), key_of(end));
+      }
+    }
     const std::string_view w = tokens[k].norm;
+    if (w == "the" && k + 2 < tokens.size() && numeric_key(key_of(k + 1)) &&
+        digits(key_of(k + 1)) != key_of(k + 1) && !digits(key_of(k + 1)).empty()) {
+      std::size_t end = k + 2;
+      while (content(end) && end < k + 5) ++end;
+      if (end > k + 2 && !tokens[end - 1].punct) {
+        std::vector<std::string> phrase;
+        for (std::size_t j = k + 2; j < end; ++j) phrase.push_back(key_of(j));
+        out.numbered.emplace_back(std::move(phrase), digits(key_of(k + 1)));
+      }
+    }
     if (w != "the" && w != "a" && w != "an" && w != "its" && w != "their") continue;
     std::size_t end = k + 1;
     while (end < tokens.size() && !tokens[end].punct && generic_adjective(key_of(end))) ++end;
@@ -839,6 +870,26 @@ lexicon::lexicon(const domain& d) {
         const std::string& noun = phrase.back();
         if (plain_words[pi].contains(noun) || !own_word(noun, pi) || names_a_being(noun)) continue;
         for (const std::string& m : modifiers) described.claim(pi, m + " " + noun);
+      }
+    }
+    // (a numbered place said with its number: "fermentation vessel 1", "fv1", "fv 1")
+    for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
+      for (const auto& phrase : plain_phrases[pi]) {
+        if (phrase.size() < 2 || !numeric_key(phrase.back().front())) continue;
+        const std::string& number = phrase.back().front();
+        for (const auto& [words, n] : said[pi].numbered) {
+          if (n != number) continue;
+          std::string text, initials;
+          for (const std::string& w : words) {
+            text += w + " ";
+            initials += w[0];
+          }
+          described.claim(pi, text + number);
+          if (words.size() >= 2) {
+            described.claim(pi, initials + number);
+            described.claim(pi, initials + " " + number);
+          }
+        }
       }
     }
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {

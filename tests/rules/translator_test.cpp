@@ -369,6 +369,13 @@ name = "locker_2c"
 name = "patrol_hut"
 [[proposition]]
 name = "cabins_deck_7"
+[[proposition]]
+name = "tank_1"
+phrases = ["fermenter 1"]
+description = "Fermentation tank 1, the first fermentation vessel."
+[[proposition]]
+name = "tank_2"
+description = "Fermentation tank 2, the second fermentation vessel."
 )toml";
 
 const expectation station_cases[] = {
@@ -513,6 +520,10 @@ const expectation station_cases[] = {
     {"", "Robot, the galley here. Head to berth 3.", "F berth_3"},
     {"", "Robot, this is Ana at the galley. Come to berth 1.", "F berth_1"},
     {"", "Robot, the galley.", "F galley"},
+    // a numbered place as its description says it with its number; a family by those words
+    {"", "go to fv2, then FV1", "F (tank_2 & F tank_1)"},
+    {"", "check fermentation vessel 2", "F tank_2"},
+    {"", "patrol both fermenters", "G F tank_1 & G F tank_2"},
     // ... but not a name that goes on, nor a heading of names that follow
     {"", "either berth 3 or the galley", "F (berth_3 | galley)"},
     {"", "visit both stations, the control station and the charging station",
