@@ -651,6 +651,20 @@ grounding grounder::ground(std::string_view instruction) const {
   std::vector<candidates> cand(n);
   std::vector<std::string> keys(n);
   for (std::size_t i = 0; i < n; ++i) cand[i] = token_candidates(lex, tokens[i], keys[i]);
+  // A slip in a word that carries structure, where it is near no place's word: "remian at",
+  // "keep visitng", "nevr go".
+  for (std::size_t i = 0; i < n; ++i) {
+    token& t = g.tokens[i];
+    if (t.punct || cand[i].exact != UINT32_MAX || !cand[i].near.empty() ||
+        detail::is_english_word(t.norm) || detail::is_english_word(t.lemma) ||
+        detail::function_word(keys[i]) || detail::lookup_verb(t).kind != detail::verb_kind::none) {
+      continue;
+    }
+    if (std::string word = detail::corrected_word(t.norm); !word.empty()) {
+      t.lemma = lemmatize(word);
+      t.norm = std::move(word);
+    }
+  }
 
   auto text_of = [&](std::size_t first, std::size_t last) {
     return std::string(instruction.substr(tokens[first].begin,

@@ -54,7 +54,56 @@ const std::unordered_map<std::string_view, verb_entry>& verbs() {
 
 bool in(const set& s, std::string_view w) { return s.contains(w); }
 
+// The words a slip in which changes what an instruction asks: the frame verbs with their
+// forms, and the words of order, scope and repetition.
+const std::vector<std::string>& structure_words() {
+  static const std::vector<std::string> words = [] {
+    std::vector<std::string> out = {
+        "never",        "until",      "whenever", "after",      "afterwards", "afterward",
+        "through",      "throughout", "between",  "forever",    "endlessly",  "position",
+        "always",       "without",    "before",   "please",     "around",     "repeatedly",
+        "continuously", "eventually", "finally",  "either",     "neither",    "otherwise",
+        "towards",      "inside",     "outside",  "everywhere", "nowhere",    "every",
+        "first",        "second",     "third",    "order",      "again",      "there"};
+    for (const auto& [lemma, entry] : verbs()) {
+      const std::string v(lemma);
+      if (v.size() < 4) continue;
+      out.push_back(v);
+      out.push_back(v + "s");
+      out.push_back(v + "ed");
+      out.push_back((v.back() == 'e' ? v.substr(0, v.size() - 1) : v) + "ing");
+    }
+    return out;
+  }();
+  return words;
+}
+
 }  // namespace
+
+std::string corrected_word(std::string_view w) {
+  if (w.size() < 4 ||
+      !std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
+    return {};
+  }
+  // one edit from five letters, two from eight; four letters only by a letter left out
+  // ("nevr", "afer")
+  const std::size_t cap = w.size() >= 8 ? 2 : 1;
+  std::string best;
+  std::size_t best_distance = cap + 1;
+  for (const std::string& s : structure_words()) {
+    if (w.size() == 4 && s.size() != 5) continue;
+    if (s.size() + cap < w.size() || w.size() + cap < s.size()) continue;
+    const std::size_t d = edit_distance(w, s, cap);
+    if (d < best_distance) {
+      best_distance = d;
+      best = s;
+    } else if (d == best_distance && d <= cap && s != best && base_form(s) != base_form(best)) {
+      best.clear();  // two words as near: no correction
+      best_distance = d;
+    }
+  }
+  return best_distance <= cap ? best : std::string();
+}
 
 std::string base_form(std::string_view word) {
   std::string w(word);

@@ -36,6 +36,9 @@ struct verb_entry {
 /// A word form reduced to a guessed base form ("avoiding" -> "avoid", "passed" -> "pass").
 [[nodiscard]] std::string base_form(std::string_view word);
 
+/// The structure word a misspelt word stands for ("remian" -> "remain", "visitng" ->
+/// "visiting", "nevr" -> "never"), or empty when none is near or two are as near.
+[[nodiscard]] std::string corrected_word(std::string_view w);
 /// Negators: not, never, no, without, except, excluding, non, nor, "n't" (normalised).
 [[nodiscard]] bool is_negator(std::string_view norm);
 /// Path prepositions: through, via, thru, across, past.

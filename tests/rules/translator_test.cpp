@@ -520,6 +520,12 @@ const expectation station_cases[] = {
     {"", "Robot, the galley here. Head to berth 3.", "F berth_3"},
     {"", "Robot, this is Ana at the galley. Come to berth 1.", "F berth_1"},
     {"", "Robot, the galley.", "F galley"},
+    // a slip in a word that carries structure
+    {"", "remian in the galley", "G galley"},
+    {"", "keep visitng berth 1 and berth 2", "G F berth_1 & G F berth_2"},
+    {"", "nevr go near the galley", "G !galley"},
+    {"", "hold positon at berth 2", "G berth_2"},
+    {"", "The galley is where you must remain.", "G galley"},
     // a numbered place as its description says it with its number; a family by those words
     {"", "go to fv2, then FV1", "F (tank_2 & F tank_1)"},
     {"", "check fermentation vessel 2", "F tank_2"},
