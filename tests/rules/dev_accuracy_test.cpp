@@ -183,6 +183,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout59/sportscentre", 0.89},  // 91.3%, no phrases
     {"heldout60/cinema", 0.79},        // 81.3%
     {"heldout61/recycling", 0.86},     // 88.7%, no phrases
+    // written after the first three batches' changes
+    {"heldout62/firestation", 0.89},  // 91.3%
+    {"heldout63/kitchen", 0.90},      // 92.0%, no phrases
+    {"heldout64/orchard", 0.88},      // 90.0%
+    {"heldout65/carpark", 0.83},      // 85.3%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
