@@ -80,6 +80,15 @@ candidates token_candidates(const lexicon& lex, const token& t, std::string& key
       !protected_words().contains(w)) {
     for (std::size_t k = 0; k < w.size(); ++k) {
       if (w[k] < 'a' || w[k] > 'z') break;
+      // (or two letters swapped: "gmy", "snad")
+      if (k + 1 < w.size() && w[k + 1] != w[k]) {
+        std::string swapped = w;
+        std::swap(swapped[k], swapped[k + 1]);
+        if (const auto* id = lex.find(swapped); id != nullptr && !detail::function_word(swapped)) {
+          c.near.emplace_back(*id, 0.85);
+          return c;
+        }
+      }
       std::string other = w;
       if (k + 1 < w.size() && w[k + 1] == w[k]) {
         other.erase(k, 1);

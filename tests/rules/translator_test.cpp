@@ -370,6 +370,8 @@ name = "patrol_hut"
 [[proposition]]
 name = "cabins_deck_7"
 [[proposition]]
+name = "gym"
+[[proposition]]
 name = "tank_1"
 phrases = ["fermenter 1"]
 description = "Fermentation tank 1, the first fermentation vessel."
@@ -526,6 +528,8 @@ const expectation station_cases[] = {
     {"", "nevr go near the galley", "G !galley"},
     {"", "hold positon at berth 2", "G berth_2"},
     {"", "The galley is where you must remain.", "G galley"},
+    {"", "first the gmy then berth 1", "F (gym & F berth_1)"},
+    {"", "hold ur position at berth 2", "G berth_2"},
     // a numbered place as its description says it with its number; a family by those words
     {"", "go to fv2, then FV1", "F (tank_2 & F tank_1)"},
     {"", "check fermentation vessel 2", "F tank_2"},
