@@ -50,6 +50,7 @@ struct wordnet {
   word_set words;  ///< one-word lemmas and irregular forms of every part of speech
   noun_index nouns;
   word_set verbs;
+  word_set adjectives;
   std::unordered_map<std::string, std::string, word_hash, std::equal_to<>> plurals;  ///< noun.exc
 };
 
@@ -90,6 +91,7 @@ wordnet load_wordnet() {
       std::string w = line.substr(0, line.find(' '));
       if (name == "index.noun") wn.nouns.emplace(w, first_senses(line));
       if (name == "index.verb") wn.verbs.insert(w);
+      if (name == "index.adj") wn.adjectives.insert(w);
       if (name == "noun.exc") {
         const std::size_t sp = line.find(' ');
         if (sp != std::string::npos)
@@ -120,6 +122,8 @@ bool plain_word(std::string_view w) {
 bool is_english_noun(std::string_view lemma) { return loaded().nouns.contains(lemma); }
 
 bool is_english_verb(std::string_view lemma) { return loaded().verbs.contains(lemma); }
+
+bool is_english_adjective(std::string_view w) { return loaded().adjectives.contains(w); }
 
 std::string singular_noun(std::string_view w) {
   const auto it = loaded().plurals.find(w);

@@ -15,6 +15,8 @@ namespace cottl::nlp::detail {
 /// True for a lemma WordNet lists as a noun ("camp", "stairwell", "fire_tower").
 [[nodiscard]] bool is_english_noun(std::string_view lemma);
 
+/// True for a word WordNet lists as an adjective ("broken", "wet").
+[[nodiscard]] bool is_english_adjective(std::string_view w);
 /// A noun's singular by WordNet's exceptions ("cacti" -> "cactus"); the word itself otherwise.
 [[nodiscard]] std::string singular_noun(std::string_view w);
 /// True for a lemma WordNet lists as a verb ("fall", "camp").

@@ -294,6 +294,20 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
         detail::is_english_verb(tokens[i + 1].lemma)))) {
     return false;
   }
+  // "there's broken glass all round", "theres glass all over": a modifier of a name after a
+  // describing word, with no noun after it, is the thing itself.
+  if (e.lone_word == detail::entry::lone::modifier && i > 0 && !tokens[i - 1].punct &&
+      (next.empty() || tokens[i + 1].punct || !detail::is_english_noun(tokens[i + 1].lemma))) {
+    const token& before = tokens[i - 1];
+    const std::string key = detail::match_key(before.lemma);
+    if (before.norm == "theres" || before.norm == "there's" ||
+        (!detail::function_word(key) && !detail::numeric_key(key) &&
+         detail::is_english_adjective(before.norm) &&
+         detail::lookup_verb(before).kind == detail::verb_kind::none && !coordinator(before) &&
+         !detail::is_negator(before.norm) && !detail::is_path_preposition(before.norm))) {
+      return false;
+    }
+  }
   // "take the mail to reception", "drop the coffee at X": what a carrying verb takes is a
   // thing, even when its word is a name's modifier (the mail room, the coffee bar)
   if (e.lone_word == detail::entry::lone::modifier && i >= 2) {
