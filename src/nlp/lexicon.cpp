@@ -711,41 +711,58 @@ lexicon::lexicon(const domain& d) {
       }
     }
   }
-  // A numbered family says its members alike: with "classroom 1", "classroom 2" and "room 2"
-  // for the second, "room 1" is the first. A family is the propositions with a phrase that
-  // differs only in its number; every way one member is said with its number is said of the
-  // others with theirs. (Grouped by the shared words, so a family of hundreds is no square.)
-  auto number_of = [](const std::vector<slot_words>& p) -> std::string {
-    return p.size() >= 2 && numeric_key(p.back().front()) ? p.back().front() : std::string();
+  // A numbered or lettered family says its members alike: with "classroom 1", "classroom 2"
+  // and "room 2" for the second, "room 1" is the first; with "pontoon a", "pontoon b" and "a
+  // pontoon" for the first, "b pontoon" is the second. A family is the propositions with a
+  // phrase that differs only in its number or letter (its first or last word); every way one
+  // member is said with its own is said of the others with theirs. (Grouped by the shared
+  // words, so a family of hundreds is no square.)
+  struct marked {
+    std::string id;   // "1", "b"
+    std::string way;  // the phrase with '#' for the id: "room #", "# pontoon"
   };
-  auto words_of = [](const std::vector<slot_words>& p) {
-    std::string text;
-    for (std::size_t k = 0; k + 1 < p.size(); ++k) text += p[k].back() + " ";
-    return text;
+  auto marked_of = [](const std::vector<slot_words>& p) -> marked {
+    if (p.size() < 2) return {};
+    auto is_id = [](const std::string& w) {
+      return numeric_key(w) || (w.size() == 1 && w[0] >= 'a' && w[0] <= 'z');
+    };
+    const bool last = is_id(p.back().front());
+    if (!last && !is_id(p.front().front())) return {};
+    marked m;
+    const std::size_t at = last ? p.size() - 1 : 0;
+    m.id = p[at].front();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      m.way += (k == 0 ? "" : " ") + (k == at ? std::string("#") : p[k].back());
+    }
+    return m;
+  };
+  auto said_with = [](const std::string& way, const std::string& id) {
+    const std::size_t at = way.find('#');
+    return way.substr(0, at) + id + way.substr(at + 1);
   };
   struct member {
     std::uint32_t proposition;
-    std::string number;
+    std::string id;
   };
-  std::map<std::string, std::vector<member>> families;  // by the words before the number
+  std::map<std::string, std::vector<member>> families;  // by the way of saying them
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
     for (const auto& p : plain_phrases[pi]) {
-      if (std::string number = number_of(p); !number.empty()) {
-        families[words_of(p)].push_back({pi, std::move(number)});
-      }
+      if (marked m = marked_of(p); !m.id.empty()) families[m.way].push_back({pi, std::move(m.id)});
     }
   }
-  for (const auto& [words, members] : families) {
+  for (const auto& [way_of_family, members] : families) {
+    // (a family is of numbers or of letters, not one number and a word "a")
     if (members.size() < 2) continue;
-    // the other ways the members are said with their numbers ("room " beside "classroom ")
+    // the other ways the members are said with their ids ("room #" beside "classroom #")
     std::set<std::string> ways;
     for (const member& mb : members) {
       for (const auto& p : plain_phrases[mb.proposition]) {
-        if (number_of(p) == mb.number && words_of(p) != words) ways.insert(words_of(p));
+        const marked m = marked_of(p);
+        if (m.id == mb.id && m.way != way_of_family) ways.insert(m.way);
       }
     }
     for (const member& mb : members) {
-      for (const std::string& way : ways) spoken.claim(mb.proposition, way + mb.number);
+      for (const std::string& way : ways) spoken.claim(mb.proposition, said_with(way, mb.id));
     }
   }
   for (std::uint32_t pi = 0; pi < spoken.of.size(); ++pi) {

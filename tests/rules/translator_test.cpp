@@ -372,6 +372,11 @@ name = "cabins_deck_7"
 [[proposition]]
 name = "gym"
 [[proposition]]
+name = "pontoon_a"
+phrases = ["A pontoon"]
+[[proposition]]
+name = "pontoon_b"
+[[proposition]]
 name = "tank_1"
 phrases = ["fermenter 1"]
 description = "Fermentation tank 1, the first fermentation vessel."
@@ -535,6 +540,8 @@ const expectation station_cases[] = {
     // a numbered place as its description says it with its number; a family by those words
     {"", "go to fv2, then FV1", "F (tank_2 & F tank_1)"},
     {"", "check fermentation vessel 2", "F tank_2"},
+    // a lettered family said alike: "A pontoon" listed, "B pontoon" follows
+    {"", "go to B pontoon, then berth 1", "F (pontoon_b & F berth_1)"},
     {"", "patrol both fermenters", "G F tank_1 & G F tank_2"},
     // ... but not a name that goes on, nor a heading of names that follow
     {"", "either berth 3 or the galley", "F (berth_3 | galley)"},
