@@ -188,6 +188,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout63/kitchen", 0.90},      // 92.0%, no phrases
     {"heldout64/orchard", 0.88},      // 90.0%
     {"heldout65/carpark", 0.83},      // 85.3%, no phrases
+    // written after the first four batches' changes
+    {"heldout66/marina", 0.77},    // 79.3%
+    {"heldout67/police", 0.82},    // 84.0%, no phrases
+    {"heldout68/newsroom", 0.91},  // 93.3%
+    {"heldout69/dairy", 0.95},     // 97.3%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
