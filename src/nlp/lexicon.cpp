@@ -587,6 +587,7 @@ lexicon::lexicon(const domain& d) {
   claims synonyms(d.propositions.size()), spoken(d.propositions.size());
   std::set<std::string> two_letters;  // initials of two letters
   std::vector<std::vector<std::string>> parts_of(d.propositions.size());
+  std::vector<std::vector<std::string>> tails_of(d.propositions.size());
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
     std::set<std::string> names, written;
     for (const auto& phrase : plain_phrases[pi]) {
@@ -619,6 +620,7 @@ lexicon::lexicon(const domain& d) {
         const std::string head = lemma.substr(0, k);
         if (is_english_noun(head) && is_english_noun(lemma.substr(k)) && !function_word(head)) {
           parts_of[pi].push_back(head);
+          tails_of[pi].push_back(lemma.substr(k));
           break;
         }
       }
@@ -775,8 +777,20 @@ lexicon::lexicon(const domain& d) {
       }
     }
   }
+  // (a word of another compound name is that place, not this one's synonym: "the slip" is
+  // the slipway, though WordNet has "slip" for a berth)
+  auto part_of_another = [&](const std::string& w, std::uint32_t pi) {
+    for (std::uint32_t qi = 0; qi < parts_of.size(); ++qi) {
+      if (qi != pi &&
+          std::find(parts_of[qi].begin(), parts_of[qi].end(), w) != parts_of[qi].end()) {
+        return true;
+      }
+    }
+    return false;
+  };
   for (std::uint32_t pi = 0; pi < synonyms.of.size(); ++pi) {
     for (const std::string& syn : synonyms.of[pi]) {
+      if (part_of_another(syn, pi)) continue;
       std::string text = syn;
       std::replace(text.begin(), text.end(), '_', ' ');
       std::replace(text.begin(), text.end(), '-', ' ');  // WordNet's "merry-go-round"
@@ -796,9 +810,28 @@ lexicon::lexicon(const domain& d) {
       }
     }
     for (const std::string& head : parts_of[pi]) {
-      if (others_use(head, pi) || synonyms.users.contains(head)) continue;
+      if (others_use(head, pi) || part_of_another(head, pi)) continue;
+      if (const auto it = synonyms.users.find(head);
+          it != synonyms.users.end() &&
+          std::find(it->second.begin(), it->second.end(), pi) != it->second.end()) {
+        continue;
+      }
       if (auto compiled = compile_phrase(std::string(after_article) + head); compiled) {
         add(pi, *compiled, head, true);
+      }
+    }
+    // (and its last noun the same way, when a place: "the yard" for the boatyard; not "the
+    // way" of a slipway)
+    for (const std::string& tail : tails_of[pi]) {
+      if (tail.size() < 4 || function_word(tail) || names_a_being(tail) || others_use(tail, pi) ||
+          synonyms.users.contains(tail) ||
+          std::count_if(tails_of.begin(), tails_of.end(), [&](const std::vector<std::string>& t) {
+            return std::find(t.begin(), t.end(), tail) != t.end();
+          }) > 1) {
+        continue;
+      }
+      if (auto compiled = compile_phrase(std::string(after_article) + tail); compiled) {
+        add(pi, *compiled, tail, true);
       }
     }
   }
@@ -832,9 +865,25 @@ lexicon::lexicon(const domain& d) {
     };
     claims described(d.propositions.size()), where_one_goes(d.propositions.size());
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
-      for (const auto& phrase : said[pi].phrases) {
-        if (!std::all_of(phrase.begin(), phrase.end(),
-                         [&](const std::string& w) { return own_word(w, pi); })) {
+      for (std::vector<std::string> phrase : said[pi].phrases) {
+        // (the domain's own words name no one place: "the marina shop" is "the shop")
+        if (phrase.size() >= 2) {
+          std::erase_if(phrase, [&](const std::string& w) {
+            return everywhere.contains(w) && !plain_words[pi].contains(w);
+          });
+          if (phrase.empty()) continue;
+        }
+        // (a phrase with all the words of a name of two or more is that place, whatever else
+        // it says: "the hazardous waste store", "the stage left wing")
+        const bool has_name =
+            std::any_of(plain_phrases[pi].begin(), plain_phrases[pi].end(), [&](const auto& name) {
+              return name.size() >= 2 &&
+                     std::all_of(name.begin(), name.end(), [&](const slot_words& w) {
+                       return std::find(phrase.begin(), phrase.end(), w.front()) != phrase.end();
+                     });
+            });
+        if (!has_name && !std::all_of(phrase.begin(), phrase.end(),
+                                      [&](const std::string& w) { return own_word(w, pi); })) {
           continue;
         }
         std::string text, joined, initials;

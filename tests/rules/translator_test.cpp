@@ -377,6 +377,12 @@ phrases = ["A pontoon"]
 [[proposition]]
 name = "pontoon_b"
 [[proposition]]
+name = "boatyard"
+[[proposition]]
+name = "slipway"
+[[proposition]]
+name = "mooring"
+[[proposition]]
 name = "tank_1"
 phrases = ["fermenter 1"]
 description = "Fermentation tank 1, the first fermentation vessel."
@@ -542,6 +548,9 @@ const expectation station_cases[] = {
     {"", "check fermentation vessel 2", "F tank_2"},
     // a lettered family said alike: "A pontoon" listed, "B pontoon" follows
     {"", "go to B pontoon, then berth 1", "F (pontoon_b & F berth_1)"},
+    // a compound's last noun after an article; its first noun beats another's WordNet synonym
+    // ("slip" for a berth)
+    {"", "stay out of the yard until you've been to the slip", "!boatyard U slipway"},
     {"", "patrol both fermenters", "G F tank_1 & G F tank_2"},
     // ... but not a name that goes on, nor a heading of names that follow
     {"", "either berth 3 or the galley", "F (berth_3 | galley)"},
