@@ -193,6 +193,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout67/police", 0.82},    // 84.0%, no phrases
     {"heldout68/newsroom", 0.91},  // 93.3%
     {"heldout69/dairy", 0.95},     // 97.3%, no phrases
+    // written after the first five batches' changes
+    {"heldout70/services", 0.88},    // 90.7%
+    {"heldout71/cathedral", 0.86},   // 88.7%, no phrases
+    {"heldout72/printworks", 0.89},  // 91.3%
+    {"heldout73/rescue", 0.85},      // 87.3%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
