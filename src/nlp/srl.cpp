@@ -127,6 +127,13 @@ void drop_described(const detail::reader& r, labelling& out) {
                   // ("We just sprayed block 2, keep clear of it": told, not asked)
                   (k < before->first && (w == "we" || w == "they" || w == "i"));
     }
+    // (or where something is, with no verb: "Diesel spill by the pump.", "Wet floor in the
+    // food court, so keep out of it", "fuel spill at pump 2")
+    std::size_t at = before->first;
+    if (r.is(at - 1, "the")) --at;
+    spoken_of = spoken_of || (at > cl.first && (r.is(at - 1, "at") || r.is(at - 1, "in") ||
+                                                r.is(at - 1, "on") || r.is(at - 1, "by") ||
+                                                r.is(at - 1, "near") || r.is(at - 1, "around")));
     if (spoken_of && !verb_in(r, cl.first, before->first)) dropped.push_back(before->first);
   }
   drop_roles_at(out, dropped);

@@ -508,6 +508,8 @@ const expectation station_cases[] = {
     // both places of a choice avoided on the way
     {"", "go to the galley without going through berth 1 or berth 2 on the way",
      "(!berth_1 & !berth_2) U galley"},
+    // ... and so is one where something is, said with no verb
+    {"", "Oil spill at berth 2. Stay away from it and go to the galley.", "F galley & G !berth_2"},
     // a permission alone is the request; a noun no name uses ends a list item with its name
     {"", "you can go to the galley or the sick bay", "F (galley | sick_bay)"},
     {"", "go to the galley kitchen or the sick bay", "F (galley | sick_bay)"},
