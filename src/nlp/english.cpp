@@ -146,16 +146,30 @@ std::string synset_at(long offset) {
 
 }  // namespace
 
-bool names_a_being(std::string_view lemma) {
+// The lexicographer file of a noun's first sense (data.noun: synset_offset lex_filenum ...),
+// -1 when WordNet has no such noun.
+int first_sense_file(std::string_view lemma) {
   const auto it = loaded().nouns.find(lemma);
-  if (it == loaded().nouns.end() || it->second[0] == 0) return false;
+  if (it == loaded().nouns.end() || it->second[0] == 0) return -1;
   const std::lock_guard lock(data_mutex);
   const std::string line = synset_at(it->second[0]);
-  // synset_offset lex_filenum ...: person 18, animal 5, plant 20, food 13, body 8, group 14
   const std::size_t sp = line.find(' ');
-  if (sp == std::string::npos) return false;
-  const int file = std::atoi(line.c_str() + sp + 1);
+  return sp == std::string::npos ? -1 : std::atoi(line.c_str() + sp + 1);
+}
+
+bool names_a_being(std::string_view lemma) {
+  // person 18, animal 5, plant 20, food 13, body 8, group 14
+  const int file = first_sense_file(lemma);
   return file == 18 || file == 5 || file == 20 || file == 13 || file == 8 || file == 14;
+}
+
+bool names_an_abstraction(std::string_view lemma) {
+  // act 4, attribute 7, cognition 9, communication 10, event 11, feeling 12, motive 16,
+  // phenomenon 19, process 22, quantity 23, relation 24, state 26, time 28
+  const int file = first_sense_file(lemma);
+  return file == 4 || file == 7 || file == 9 || file == 10 || file == 11 || file == 12 ||
+         file == 16 || file == 19 || file == 22 || file == 23 || file == 24 || file == 26 ||
+         file == 28;
 }
 
 std::vector<std::string> place_synonyms(std::string_view lemma) {

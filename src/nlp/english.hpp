@@ -15,6 +15,9 @@ namespace cottl::nlp::detail {
 /// True for a lemma WordNet lists as a noun ("camp", "stairwell", "fire_tower").
 [[nodiscard]] bool is_english_noun(std::string_view lemma);
 
+/// True when a noun's first sense is an act, an event, a state, a message or another
+/// abstraction (WordNet's files for them): "check", "rule", "spill" name no place.
+[[nodiscard]] bool names_an_abstraction(std::string_view lemma);
 /// True for a word WordNet lists as an adjective ("broken", "wet").
 [[nodiscard]] bool is_english_adjective(std::string_view w);
 /// A noun's singular by WordNet's exceptions ("cacti" -> "cactus"); the word itself otherwise.

@@ -308,6 +308,14 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
       return false;
     }
   }
+  // "Irrigation check today", "Custody rule for today", "a fuel spill": a modifier of a name
+  // before a noun of an act, an event or a rule modifies that, not the place.
+  if (e.lone_word == detail::entry::lone::modifier && !next.empty() && !tokens[i + 1].punct &&
+      !detail::function_word(detail::match_key(tokens[i + 1].lemma)) &&
+      !detail::numeric_key(detail::match_key(tokens[i + 1].lemma)) &&
+      detail::names_an_abstraction(tokens[i + 1].lemma)) {
+    return false;
+  }
   // "take the mail to reception", "drop the coffee at X": what a carrying verb takes is a
   // thing, even when its word is a name's modifier (the mail room, the coffee bar)
   if (e.lone_word == detail::entry::lone::modifier && i >= 2) {

@@ -544,6 +544,8 @@ const expectation station_cases[] = {
     {"", "first the gmy then berth 1", "F (gym & F berth_1)"},
     // a word of a name after a describing word is the thing ("broken cargo"), not the place
     {"", "there is broken cargo all over, go to berth 1 instead", "F berth_1"},
+    // ... and before a noun of an act or a rule it modifies that
+    {"", "Cargo inspection today. Go to berth 1.", "F berth_1"},
     {"", "hold ur position at berth 2", "G berth_2"},
     // a numbered place as its description says it with its number; a family by those words
     {"", "go to fv2, then FV1", "F (tank_2 & F tank_1)"},
