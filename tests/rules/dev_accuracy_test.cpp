@@ -198,6 +198,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout71/cathedral", 0.86},   // 88.7%, no phrases
     {"heldout72/printworks", 0.89},  // 91.3%
     {"heldout73/rescue", 0.85},      // 87.3%, no phrases
+    // written after the first six batches' changes
+    {"heldout74/observatory", 0.95},  // 97.3%
+    {"heldout75/depot", 0.74},        // 76.7%, no phrases
+    {"heldout76/pharma", 0.73},       // 75.3%
+    {"heldout77/festival", 0.80},     // 82.0%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
