@@ -231,6 +231,7 @@ bool coordinator(const token& t) {
 // its place at token i.
 bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::size_t i) {
   const token& t = tokens[i];
+  if (e.capital && (t.text.empty() || t.text[0] < 'A' || t.text[0] > 'Z')) return false;
   if (e.located) {
     const std::string_view before = i > 0 ? std::string_view(tokens[i - 1].norm) : "";
     const bool capitals =
@@ -471,9 +472,15 @@ struct families {
       std::string spaced = lex.propositions[p];
       std::replace(spaced.begin(), spaced.end(), '_', ' ');
       names.push_back(tokenize(spaced));
-      for (const token& t : names.back()) {
-        const std::string key = detail::match_key(t.lemma);
-        if (key.size() < 2 || detail::function_word(key) || detail::numeric_key(key)) continue;
+      const std::vector<token>& words = names.back();
+      for (std::size_t k = 0; k < words.size(); ++k) {
+        const std::string key = detail::match_key(words[k].lemma);
+        // (a head noun counts even when a function word elsewhere: "point" of "water point 1")
+        const bool head =
+            k + 1 == words.size() ||
+            (k + 2 == words.size() && detail::numeric_key(detail::match_key(words[k + 1].lemma)));
+        if (key.size() < 2 || (detail::function_word(key) && !head) || detail::numeric_key(key))
+          continue;
         auto& members = by_word[key];
         if (members.empty() || members.back() != p) members.push_back(p);
       }
@@ -548,6 +555,12 @@ std::optional<quantified> quantifier_at(const std::vector<token>& tokens, std::s
       q.count = c;
       ++k;
     }
+  } else if ((w == "a" && tokens[i].text == "a") || w == "any") {
+    // "go to a water point, either one", "any gate": one of them ("A bay" is bay a)
+    q.first = i;
+    q.disjoint = true;
+    plural = false;
+    k = i + 1;
   } else if (w == "all") {
     q.first = i;
     k = i + 1;
@@ -599,6 +612,24 @@ std::vector<token> spell_out_families(const families& fam, std::vector<token> to
     const token& noun = tokens[q->noun];
     const bool plural = noun.norm != noun.lemma && noun.norm.ends_with('s');
     if (members.empty() || plural != q->plural) continue;
+    // ("a bay" where bay a is a place is that place; "a cow is calving" is no cow shed: after
+    // "a" the noun is the head of every name)
+    if (tokens[i].norm == "a" || tokens[i].norm == "any") {
+      const std::string key = detail::match_key(noun.lemma);
+      const bool heads = std::all_of(members.begin(), members.end(), [&](std::uint32_t p) {
+        const std::vector<token>& name = fam.names[p];
+        std::size_t last = name.size();
+        while (last > 0 && (detail::numeric_key(detail::match_key(name[last - 1].lemma)) ||
+                            name[last - 1].norm.size() == 1)) {
+          --last;
+        }
+        return last > 0 && detail::match_key(name[last - 1].lemma) == key;
+      });
+      const bool lettered = std::any_of(members.begin(), members.end(), [&](std::uint32_t p) {
+        return fam.names[p].size() == 2 && fam.names[p][1].norm == "a";
+      });
+      if (!heads || (tokens[i].norm == "a" && lettered)) continue;
+    }
     if (q->count != 0 && q->count != members.size()) continue;
     // A noun that goes on is one place ("either apartment 2b", "both gate keepers"); a family
     // whose places are all named later in the sentence is only their heading ("both halls, A

@@ -585,7 +585,8 @@ lexicon::lexicon(const domain& d) {
            std::any_of(it->second.begin(), it->second.end(), [&](std::uint32_t q) { return q != pi; });
   };
   claims synonyms(d.propositions.size()), spoken(d.propositions.size());
-  std::set<std::string> two_letters;  // initials of two letters
+  std::set<std::string> two_letters;    // initials of two letters
+  std::set<std::string> capital_first;  // said with a capital letter first ("A bay")
   std::vector<std::vector<std::string>> parts_of(d.propositions.size());
   std::vector<std::vector<std::string>> tails_of(d.propositions.size());
   for (std::uint32_t pi = 0; pi < plain_phrases.size(); ++pi) {
@@ -669,6 +670,41 @@ lexicon::lexicon(const domain& d) {
         spoken.claim(pi, letters + number);
         spoken.claim(pi, letters + " " + number);
         spoken.claim(pi, phrase[phrase.size() - 2].back() + " " + number);
+      }
+      if (numbered && phrase.size() == 2) {
+        // (a numbered compound by its parts: "clean room 1", "cr1", "cr 1" for "cleanroom 1")
+        const std::string& w = phrase[0].back();
+        const std::string& number = phrase[1].front();
+        for (std::size_t k = 3; k + 3 <= w.size(); ++k) {
+          if (is_english_noun(w.substr(0, k)) && is_english_noun(w.substr(k))) {
+            const std::string letters = {w[0], w[k]};
+            spoken.claim(pi, w.substr(0, k) + " " + w.substr(k) + " " + number);
+            spoken.claim(pi, letters + number);
+            spoken.claim(pi, letters + " " + number);
+            break;
+          }
+        }
+      }
+      // (a lettered name with its letter first, in capitals: "C bay", "A bay" for "bay a")
+      if (phrase.size() == 2 && phrase[1].front().size() == 1 && phrase[1].front()[0] >= 'a' &&
+          phrase[1].front()[0] <= 'z' && lower_word(phrase[0].back())) {
+        const std::string letter_first = phrase[1].front() + " " + phrase[0].back();
+        spoken.claim(pi, letter_first);
+        // ("a" and "i" are words too: "go to a bay" is any bay)
+        if (phrase[1].front() == "a" || phrase[1].front() == "i")
+          capital_first.insert(letter_first);
+      }
+      // (a name that opens with an ordinal, by its number: "stage 2" for "second stage")
+      if (phrase.size() >= 2 && numeric_key(phrase[0].front()) && phrase[0].front().size() > 1 &&
+          !(phrase[0].front().back() >= '0' && phrase[0].front().back() <= '9')) {
+        std::string digits;
+        for (const char c : phrase[0].front()) {
+          if (c < '0' || c > '9') break;
+          digits += c;
+        }
+        std::string rest;
+        for (std::size_t k = 1; k < phrase.size(); ++k) rest += phrase[k].back() + " ";
+        if (!digits.empty()) spoken.claim(pi, rest + digits);
       }
       if (words_only || numbered) {
         // A long word of the name clipped to its first three to five letters, the rest as
@@ -774,6 +810,7 @@ lexicon::lexicon(const domain& d) {
         add(pi, *compiled, text, true);
         // (two letters are a place only where one goes, or in capitals: "to sl", "SR")
         entries.back().located = two_letters.contains(text);
+        entries.back().capital = capital_first.contains(text);
       }
     }
   }

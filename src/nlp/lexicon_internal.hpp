@@ -66,6 +66,8 @@ struct entry {
   /// A noun of the proposition's description: it names the place only where one goes ("at
   /// the tap", "to the touchline"), not as a thing ("take the tap").
   bool located = false;
+  /// Said with its first word in capitals only ("A bay", not "a bay").
+  bool capital = false;
   /// A lone word that ends its phrase ("station" of "dish station"), or only modifies
   /// ("host" of "host stand").
   enum class lone { none, head, modifier } lone_word = lone::none;

@@ -101,12 +101,16 @@ name = "landmark_1"
     EXPECT_NE(e.phrase, "room");  // shared by two propositions
     EXPECT_NE(e.phrase, "1");     // a short number never stands alone
   }
-  // the distinctive words, and the names run together; "rr" are red room's initials ("br",
-  // bromine, is an English word and no initials where WordNet is installed); the numbered
-  // name with an ordinal, alone after an article, and as letter and number
-  for (const char* w :
-       {"red", "blue", "landmark", "redroom", "blueroom", "rr", "1st landmark", "l1"}) {
+  // the distinctive words, and the names run together; "rr" are red room's initials (and
+  // "br", though WordNet lists it, only where one goes: two letters WordNet lists are mostly
+  // abbreviations); the numbered name with an ordinal, alone after an article, as letter and
+  // number, and by the parts of its compound ("land mark 1", "lm1")
+  for (const char* w : {"red", "blue", "landmark", "redroom", "blueroom", "rr", "1st landmark",
+                        "l1", "lm1", "land mark 1"}) {
     EXPECT_TRUE(derived.contains(w)) << w;
+  }
+  for (const auto& e : lex.entries) {
+    if (e.phrase == "br") EXPECT_TRUE(e.located);
   }
   EXPECT_TRUE(std::any_of(derived.begin(), derived.end(), [](const std::string& w) {
     return w.starts_with("the|") && w.ends_with(" 1st");
@@ -115,7 +119,7 @@ name = "landmark_1"
   // function words)
   EXPECT_TRUE(derived.contains("lan 1"));
   EXPECT_FALSE(derived.contains("land 1"));
-  EXPECT_LE(derived.size(), 12U);
+  EXPECT_LE(derived.size(), 15U);
   const auto* room = lex.find("room");
   ASSERT_NE(room, nullptr);
   EXPECT_EQ(lex.users[*room].size(), 2U);

@@ -600,6 +600,20 @@ name = "settling_tank_2"
 name = "stage_left"
 [[proposition]]
 name = "stage_right"
+[[proposition]]
+name = "cleanroom_1"
+[[proposition]]
+name = "cleanroom_2"
+[[proposition]]
+name = "bay_a"
+[[proposition]]
+name = "bay_b"
+[[proposition]]
+name = "second_stage"
+[[proposition]]
+name = "water_point_1"
+[[proposition]]
+name = "water_point_2"
 )toml";
 
 const expectation glasshouse_cases[] = {
@@ -623,6 +637,13 @@ const expectation glasshouse_cases[] = {
     {"", "shuttle between sl and sr", "G F stage_left & G F stage_right"},
     {"", "SR first, then the tool shed", "F (stage_right & F tool_shed)"},
     {"", "the tool shed, sl is busy", "F tool_shed"},
+    // a numbered compound by its parts; a letter first; an ordinal as a number
+    {"", "go to CR2, then clean room 1", "F (cleanroom_2 & F cleanroom_1)"},
+    {"", "B bay first, then A bay", "F (bay_b & F bay_a)"},
+    {"", "reach stage 2 and stay there", "F G second_stage"},
+    // a family with an article: one of it; its head noun a function word elsewhere
+    {"", "go to a water point, either one", "F (water_point_1 | water_point_2)"},
+    {"", "patrol both water points", "G F water_point_1 & G F water_point_2"},
 };
 
 TEST(rules_translator, new_domain_from_descriptions) {
