@@ -37,6 +37,7 @@ struct goal {
   bool with_previous = false;  ///< visited in any order with the previous goal ("A and B")
   bool persist = false;        ///< stayed in once reached ("go to A and stay there"): F G a
   bool sometime = false;       ///< "eventually", "at some point": in no order with another such
+  bool bound = false;          ///< named only as the end of an avoidance ("until you've been to B")
 };
 
 struct constraint {
@@ -621,7 +622,7 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
                        (cl.link == nlp::link::then && cl.cue.empty())))) {
             // ("eventually be at A and eventually be at B": two goals, each in its own time)
             goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, true, false,
-                             r->sometime});
+                             r->sometime, bound_goal});
           } else {
             goals.push_back({a, r->text, ci, r->first, r->role, r->repeated, false, false,
                              r->sometime});
@@ -788,16 +789,21 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
         reached = static_cast<int>(i);
       }
     }
-    const bool last = reached >= 0 && static_cast<std::size_t>(reached) + 1 == goals.size();
+    // (the last goal but for the ends of avoidances: "go to A and stay there, but don't enter
+    // X until you've been to B")
+    std::size_t end = goals.size();
+    while (end > 0 && goals[end - 1].bound && static_cast<int>(end - 1) > reached) --end;
+    const bool last = reached >= 0 && static_cast<std::size_t>(reached) + 1 == end;
     if (it->scope != nlp::scope::until && (last || it->eventual)) {
       if (!last) {
         goals.push_back({formula::ap(it->name), it->text, it->clause, it->token,
                          role::destination, false, false, false});
       }
-      goals.back().persist = true;
+      goal& kept = last ? goals[static_cast<std::size_t>(reached)] : goals.back();
+      kept.persist = true;
       p.steps.push_back({.kind = "relation",
-                         .text = "once " + goals.back().text + " is reached, stay there for good",
-                         .formula = spot(formula::eventually(formula::always(goals.back().f)))});
+                         .text = "once " + kept.text + " is reached, stay there for good",
+                         .formula = spot(formula::eventually(formula::always(kept.f)))});
       it = stays.erase(it);
     } else {
       ++it;

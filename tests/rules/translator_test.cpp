@@ -510,6 +510,10 @@ const expectation station_cases[] = {
      "(!berth_1 & !berth_2) U galley"},
     // ... and so is one where something is, said with no verb
     {"", "Oil spill at berth 2. Stay away from it and go to the galley.", "F galley & G !berth_2"},
+    // a stay at the last goal, whatever bounds an avoidance after it
+    {"",
+     "Go to the galley and stay there, but don't enter the galley until you've been to berth 1.",
+     "F G galley & (!galley U berth_1)"},
     // a permission alone is the request; a noun no name uses ends a list item with its name
     {"", "you can go to the galley or the sick bay", "F (galley | sick_bay)"},
     {"", "go to the galley kitchen or the sick bay", "F (galley | sick_bay)"},
