@@ -69,6 +69,16 @@ void resolve_pronouns(grounding& g) {
     }
     // "never go near it", "do not go there": the place just named.
     if ((w == "it" || w == "there") && (prev == "near" || prev == "into")) return true;
+    // "don't enter it", "never visit it", "do not go in there": the place just named.
+    if (w == "it" && detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion &&
+        negated_before(i)) {
+      return true;
+    }
+    if (w == "there" && prev == "in" && i >= 2 &&
+        detail::lookup_verb(g.tokens[i - 2]).kind == detail::verb_kind::motion &&
+        negated_before(i - 1)) {
+      return true;
+    }
     // "do not go there", "never go there" (but "to get there", "before you get there" mean
     // the goal, which need not be the place named last).
     if (w == "there" && detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion &&

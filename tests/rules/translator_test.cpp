@@ -510,6 +510,9 @@ const expectation station_cases[] = {
      "(!berth_1 & !berth_2) U galley"},
     // ... and so is one where something is, said with no verb
     {"", "Oil spill at berth 2. Stay away from it and go to the galley.", "F galley & G !berth_2"},
+    // "don't enter it", "do not go in there": the place just named
+    {"", "Oil on berth 2. Do not enter it under any circumstances.", "G !berth_2"},
+    {"", "Berth 1 is booked all evening. Do not go in there at any point.", "G !berth_1"},
     // a stay at the last goal, whatever bounds an avoidance after it
     {"",
      "Go to the galley and stay there, but don't enter the galley until you've been to berth 1.",
