@@ -203,6 +203,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout75/depot", 0.74},        // 76.7%, no phrases
     {"heldout76/pharma", 0.73},       // 75.3%
     {"heldout77/festival", 0.80},     // 82.0%, no phrases
+    // written after the first seven batches' changes
+    {"heldout78/ferry", 0.94},        // 96.0%
+    {"heldout79/engbuilding", 0.88},  // 90.0%, no phrases
+    {"heldout80/quarry", 0.88},       // 90.7%
+    {"heldout81/carehome", 0.85},     // 87.3%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
