@@ -201,6 +201,11 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     }
     // ("Rule from campus safety: drones must never enter X": a heading's "from" is no source)
     if (w == ":") c.source = false;
+    // "going by X", "coming by X": a motion by a place passes it.
+    if (w == "by" && i > from && r.verb(i - 1).kind == verb_kind::motion &&
+        r.word(i - 1).ends_with("ing") && detail::base_form(r.word(i - 1)) != r.word(i - 1)) {
+      c.path = true;
+    }
     // "by (first) visiting X": the means of a motion is a waypoint.
     if (w == "by") {
       std::size_t j = i + 1;

@@ -513,6 +513,9 @@ const expectation station_cases[] = {
     // "don't enter it", "do not go in there": the place just named
     {"", "Oil on berth 2. Do not enter it under any circumstances.", "G !berth_2"},
     {"", "Berth 1 is booked all evening. Do not go in there at any point.", "G !berth_1"},
+    // "going by X" passes it; "swing by X" visits it
+    {"", "Return to the galley, going by berth 1.", "F (berth_1 & F galley)"},
+    {"", "Swing by the galley and berth 2.", "F galley & F berth_2"},
     // a stay at the last goal, whatever bounds an avoidance after it
     {"",
      "Go to the galley and stay there, but don't enter the galley until you've been to berth 1.",
