@@ -219,7 +219,8 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
   return detail::is_path_preposition(before) || before == "to" || before == "at" ||
          before == "near" || before == "towards" || before == "toward" || before == "into" ||
          before == "from" || before == "by" || before == "around" || before == "beside" ||
-         before == "and" || before == "or";
+         before == "over" || before == "above" || before == "under" || before == "and" ||
+         before == "or";
 }
 
 bool coordinator(const token& t) {
@@ -713,6 +714,21 @@ grounding grounder::ground(std::string_view instruction) const {
   std::vector<candidates> cand(n);
   std::vector<std::string> keys(n);
   for (std::size_t i = 0; i < n; ++i) cand[i] = token_candidates(lex, tokens[i], keys[i]);
+  // The written form after an article, when a phrase has it and the lemma is a function word:
+  // "the crossing" of a level crossing, whose lemma "cross" is a planning verb (not "a
+  // chopper is landing").
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::string_view before = tokens[i - 1].norm;
+    if (cand[i].exact == UINT32_MAX || keys[i] == tokens[i].norm ||
+        !detail::function_word(keys[i]) ||
+        (before != "the" && before != "a" && before != "this" && before != "that")) {
+      continue;
+    }
+    if (const auto* w = lex.find(detail::match_key(tokens[i].norm));
+        w != nullptr && *w != cand[i].exact) {
+      cand[i].near.emplace_back(*w, 1.0);
+    }
+  }
   // A slip in a word that carries structure, where it is near no place's word: "remian at",
   // "keep visitng", "nevr go".
   for (std::size_t i = 0; i < n; ++i) {

@@ -377,6 +377,8 @@ phrases = ["A pontoon"]
 [[proposition]]
 name = "pontoon_b"
 [[proposition]]
+name = "level_crossing"
+[[proposition]]
 name = "boatyard"
 [[proposition]]
 name = "slipway"
@@ -513,6 +515,8 @@ const expectation station_cases[] = {
     // "don't enter it", "do not go in there": the place just named
     {"", "Oil on berth 2. Do not enter it under any circumstances.", "G !berth_2"},
     {"", "Berth 1 is booked all evening. Do not go in there at any point.", "G !berth_1"},
+    // a name's word whose lemma is a verb, after an article; "over the X" is where one goes
+    {"", "go to berth 1 and never fly over the crossing", "F berth_1 & G !level_crossing"},
     // "going by X" passes it; "swing by X" visits it
     {"", "Return to the galley, going by berth 1.", "F (berth_1 & F galley)"},
     {"", "Swing by the galley and berth 2.", "F galley & F berth_2"},
