@@ -208,6 +208,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout79/engbuilding", 0.88},  // 90.0%, no phrases
     {"heldout80/quarry", 0.88},       // 90.7%
     {"heldout81/carehome", 0.85},     // 87.3%, no phrases
+    // written after the first eight batches' changes
+    {"heldout82/laundry", 0.92},   // 94.7%
+    {"heldout83/cityhall", 0.84},  // 86.7%, no phrases
+    {"heldout84/yard", 0.71},      // 73.3%
+    {"heldout85/bakery", 0.86},    // 88.7%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
