@@ -41,6 +41,10 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
           (w == "keep" && !is_staying_word(nx) && nx != "being" && nx != "watch" &&
            !carrying_on(i + 1) &&
            (r.verb(i + 1).kind != verb_kind::none || (nx.size() > 4 && nx.ends_with("ing")))) ||
+          // ("keep on visiting X")
+          (w == "keep" && nx == "on" && r.word(i + 2).size() > 4 &&
+           r.word(i + 2).ends_with("ing") && r.verb(i + 2).kind != verb_kind::none &&
+           !carrying_on(i + 2)) ||
           (w == "back" && nx == "and" && r.is(i + 2, "forth")) ||
           // "make rounds of X and Y", "do your rounds"
           ((w == "rounds" || w == "round") && (r.is(i - 1, "make") || r.is(i - 1, "do") ||
@@ -503,7 +507,7 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
     if (names_in[c]) return false;
     for (std::size_t i = out.clauses[c].first; i < out.clauses[c].last; ++i) {
       if (r.is(i, "end") || r.is(i, "rest") || r.is(i, "finish") || r.is(i, "forever") ||
-          r.is(i, "notice")) {
+          r.is(i, "notice") || r.is(i, "otherwise")) {
         return true;
       }
     }

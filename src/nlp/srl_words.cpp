@@ -144,6 +144,10 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                !(std::string_view(v.lemma) == "keep" && !is_staying_word(next) && next != "being" &&
                  (r.verb(i + 1).kind != verb_kind::none ||
                   (next.size() > 4 && next.ends_with("ing")))) &&
+               // ("keep on visiting X" is a repetition too)
+               !(std::string_view(v.lemma) == "keep" && next == "on" &&
+                 r.word(i + 2).ends_with("ing") && r.verb(i + 2).kind != verb_kind::none &&
+                 !is_staying_word(r.word(i + 2))) &&
                !(i > 0 && (r.is(i - 1, "is") || r.is(i - 1, "are") || r.is(i - 1, "was")))) {
       // ("keep visiting X" is a repetition, not a place to stay; "the professor is waiting
       // at X" describes someone else)

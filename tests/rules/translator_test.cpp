@@ -517,6 +517,9 @@ const expectation station_cases[] = {
     {"", "Berth 1 is booked all evening. Do not go in there at any point.", "G !berth_1"},
     // a name's word whose lemma is a verb, after an article; "over the X" is where one goes
     {"", "go to berth 1 and never fly over the crossing", "F berth_1 & G !level_crossing"},
+    // "keep on visiting" repeats; "till I say otherwise" sets no bound
+    {"", "keep on visiting berth 1 and the galley", "G F berth_1 & G F galley"},
+    {"", "get to the galley and stay there till i say otherwise", "F G galley"},
     // "going by X" passes it; "swing by X" visits it
     {"", "Return to the galley, going by berth 1.", "F (berth_1 & F galley)"},
     {"", "Swing by the galley and berth 2.", "F galley & F berth_2"},
