@@ -356,9 +356,15 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
           if (w == "eventually" || w == "ultimately" || w == "finally" ||
               // "and at the end stay at X", "in the end, settle at X"
               (w == "end" && r.is(i - 1, "the") && (r.is(i - 2, "at") || r.is(i - 2, "in"))) ||
-              (w == "end" && r.is(i + 1, "up")) || w == "settle" || w == "park") {
+              (w == "end" && r.is(i + 1, "up")) || w == "settle" || w == "park" ||
+              // "end the shift parked at X", "finish the day at X"
+              ((w == "end" || w == "finish") && (r.is(i + 1, "the") || r.is(i + 1, "your")))) {
             lab.eventual = true;
           }
+        }
+        // "be parked at X at the end of the round"
+        for (std::size_t i = m.last; i + 2 < cl.last; ++i) {
+          if (r.is(i, "at") && r.is(i + 1, "the") && r.is(i + 2, "end")) lab.eventual = true;
         }
         // "..., then stay at X": a stay that follows goals begins when they are done.
         const bool has_goal_before = std::any_of(

@@ -520,6 +520,9 @@ const expectation station_cases[] = {
     // "keep on visiting" repeats; "till I say otherwise" sets no bound
     {"", "keep on visiting berth 1 and the galley", "G F berth_1 & G F galley"},
     {"", "get to the galley and stay there till i say otherwise", "F G galley"},
+    // a stay at the end of the work begins there
+    {"", "end the shift parked at the galley", "F G galley"},
+    {"", "The drone is to be parked at the galley at the end of the round.", "F G galley"},
     // "going by X" passes it; "swing by X" visits it
     {"", "Return to the galley, going by berth 1.", "F (berth_1 & F galley)"},
     {"", "Swing by the galley and berth 2.", "F galley & F berth_2"},
