@@ -229,6 +229,9 @@ std::vector<std::string> everyday_synonyms(std::string_view lemma) {
       {"bedroom", "bunk_room", "sleeping_quarters", "dormitory", "dorm"},
       {"changing_room", "dressing_room", "locker_room", "changing_rooms", "dressing_rooms",
        "locker_rooms"},
+      {"post_room", "mail_room", "mailroom", "postroom"},
+      {"cold_store", "cold_room", "chiller", "cold_storage", "coldroom"},
+      {"proving_room", "proofing_room", "proofer", "prover"},
   };
   std::vector<std::string> out;
   for (const auto& group : groups) {

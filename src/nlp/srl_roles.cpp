@@ -45,7 +45,7 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
           (w == "keep" && nx == "on" && r.word(i + 2).size() > 4 &&
            r.word(i + 2).ends_with("ing") && r.verb(i + 2).kind != verb_kind::none &&
            !carrying_on(i + 2)) ||
-          (w == "back" && nx == "and" && r.is(i + 2, "forth")) ||
+          (w == "back" && nx == "and" && (r.is(i + 2, "forth") || r.is(i + 2, "fourth"))) ||
           // "make rounds of X and Y", "do your rounds"
           ((w == "rounds" || w == "round") && (r.is(i - 1, "make") || r.is(i - 1, "do") ||
                                                r.is(i - 1, "your") || r.is(i - 1, "doing"))) ||

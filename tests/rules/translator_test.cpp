@@ -517,6 +517,8 @@ const expectation station_cases[] = {
     {"", "Berth 1 is booked all evening. Do not go in there at any point.", "G !berth_1"},
     // a name's word whose lemma is a verb, after an article; "over the X" is where one goes
     {"", "go to berth 1 and never fly over the crossing", "F berth_1 & G !level_crossing"},
+    // "back and fourth" is back and forth
+    {"", "berth 1 berth 2 back and fourth all shift", "G F berth_1 & G F berth_2"},
     // "keep on visiting" repeats; "till I say otherwise" sets no bound
     {"", "keep on visiting berth 1 and the galley", "G F berth_1 & G F galley"},
     {"", "get to the galley and stay there till i say otherwise", "F G galley"},
@@ -613,6 +615,8 @@ description = "The control room with the CCTV screens."
 [[proposition]]
 name = "changing_rooms"
 [[proposition]]
+name = "post_room"
+[[proposition]]
 name = "settling_tank_1"
 [[proposition]]
 name = "settling_tank_2"
@@ -648,6 +652,7 @@ const expectation glasshouse_cases[] = {
     {"", "take a hose to the tool shed", "F tool_shed"},
     // everyday words for a room
     {"", "check the dressing rooms", "F changing_rooms"},
+    {"", "take the post to the mailroom", "F post_room"},
     // a family of the names, said with the words they share
     {"", "patrol both glasshouses", "G F glasshouse_1 & G F glasshouse_2"},
     {"", "check either settling tank, then the tool shed",
