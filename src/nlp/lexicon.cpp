@@ -671,6 +671,24 @@ lexicon::lexicon(const domain& d) {
         spoken.claim(pi, letters + " " + number);
         spoken.claim(pi, phrase[phrase.size() - 2].back() + " " + number);
       }
+      if (numbered && phrase.size() >= 3) {
+        // ("consult 1" for "consult room 1": the modifier with the number)
+        spoken.claim(pi, phrase[0].back() + " " + phrase.back().front());
+      }
+      // (a word written as one that is a letter and a noun, said apart: "x ray room", "x ray"
+      // for "xray room" — "x-ray" is two tokens)
+      for (std::size_t k = 0; k < phrase.size(); ++k) {
+        const std::string& w = phrase[k].back();
+        if (w.size() < 4 || !lower_word(w) || !is_english_noun(w.substr(1)) || is_english_word(w))
+          continue;
+        std::string apart;
+        for (std::size_t j = 0; j < phrase.size(); ++j) {
+          apart += (j == 0 ? "" : " ") +
+                   (j == k ? w.substr(0, 1) + " " + w.substr(1) : phrase[j].back());
+        }
+        spoken.claim(pi, apart);
+        if (phrase.size() == 2 && k == 0) spoken.claim(pi, w.substr(0, 1) + " " + w.substr(1));
+      }
       if (numbered && phrase.size() == 2) {
         // (a numbered compound by its parts: "clean room 1", "cr1", "cr 1" for "cleanroom 1")
         const std::string& w = phrase[0].back();

@@ -379,6 +379,12 @@ name = "pontoon_b"
 [[proposition]]
 name = "level_crossing"
 [[proposition]]
+name = "xray_room"
+[[proposition]]
+name = "consult_room_1"
+[[proposition]]
+name = "consult_room_2"
+[[proposition]]
 name = "boatyard"
 [[proposition]]
 name = "slipway"
@@ -525,6 +531,8 @@ const expectation station_cases[] = {
     // a stay at the end of the work begins there
     {"", "end the shift parked at the galley", "F G galley"},
     {"", "The drone is to be parked at the galley at the end of the round.", "F G galley"},
+    // a word that is a letter and a noun, said apart ("x-ray"); a modifier with the number
+    {"", "go to x-ray, then consult 2", "F (xray_room & F consult_room_2)"},
     // "going by X" passes it; "swing by X" visits it
     {"", "Return to the galley, going by berth 1.", "F (berth_1 & F galley)"},
     {"", "Swing by the galley and berth 2.", "F galley & F berth_2"},
