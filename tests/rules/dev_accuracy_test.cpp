@@ -213,6 +213,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout83/cityhall", 0.84},  // 86.7%, no phrases
     {"heldout84/yard", 0.71},      // 73.3%
     {"heldout85/bakery", 0.86},    // 88.7%, no phrases
+    // written after the first nine batches' changes
+    {"heldout86/arena", 0.87},  // 89.3%
+    {"heldout87/dam", 0.78},    // 80.7%, no phrases
+    {"heldout88/union", 0.89},  // 91.3%
+    {"heldout89/vet", 0.68},    // 70.0%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
