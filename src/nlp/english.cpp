@@ -158,9 +158,18 @@ int first_sense_file(std::string_view lemma) {
 }
 
 bool names_a_being(std::string_view lemma) {
-  // person 18, animal 5, plant 20, food 13, body 8, group 14
+  // person 18, animal 5, plant 20, food 13, body 8, group 14 — unless its second sense is a
+  // made thing or a location ("powerhouse": an energetic person, then a power station)
   const int file = first_sense_file(lemma);
-  return file == 18 || file == 5 || file == 20 || file == 13 || file == 8 || file == 14;
+  if (!(file == 18 || file == 5 || file == 20 || file == 13 || file == 8 || file == 14))
+    return false;
+  const auto it = loaded().nouns.find(lemma);
+  if (it == loaded().nouns.end() || it->second[1] == 0) return true;
+  const std::lock_guard lock(data_mutex);
+  const std::string line = synset_at(it->second[1]);
+  const std::size_t sp = line.find(' ');
+  const int second = sp == std::string::npos ? -1 : std::atoi(line.c_str() + sp + 1);
+  return second != 6 && second != 15;
 }
 
 bool names_an_abstraction(std::string_view lemma) {

@@ -240,6 +240,12 @@ description_words read_description(std::string_view text) {
     if ((k == 0 || tokens[k - 1].punct) && content(k)) {
       std::size_t end = k;
       while (content(end) && end < k + 3) ++end;
+      // (its head noun may be a word that is a function word elsewhere: "unit" of "Generating
+      // unit 1")
+      if (end < tokens.size() && end + 1 < tokens.size() && !tokens[end].punct &&
+          !numeric_key(key_of(end)) && numeric_key(key_of(end + 1))) {
+        ++end;
+      }
       if (end < tokens.size() && !tokens[end].punct && numeric_key(key_of(end)) &&
           !digits(key_of(end)).empty() && digits(key_of(end)) == key_of(end)) {
         std::vector<std::string> phrase;
@@ -614,13 +620,13 @@ lexicon::lexicon(const domain& d) {
           if (!names.contains(syn)) synonyms.claim(pi, syn);
         }
       }
-      if (lemma.find('_') != std::string::npos || lemma.size() < 7 || !is_english_noun(lemma)) {
-        continue;
-      }
+      if (lemma.find('_') != std::string::npos || lemma.size() < 7) continue;
+      // (its last noun even where WordNet lacks the compound: "the yard" of a switchyard)
+      const bool listed = is_english_noun(lemma);
       for (std::size_t k = 4; k + 3 <= lemma.size(); ++k) {
         const std::string head = lemma.substr(0, k);
-        if (is_english_noun(head) && is_english_noun(lemma.substr(k)) && !function_word(head)) {
-          parts_of[pi].push_back(head);
+        if (is_english_noun(head) && is_english_noun(lemma.substr(k))) {
+          if (listed && !function_word(head)) parts_of[pi].push_back(head);
           tails_of[pi].push_back(lemma.substr(k));
           break;
         }
@@ -1007,6 +1013,7 @@ lexicon::lexicon(const domain& d) {
           }
           described.claim(pi, text + number);
           if (words.size() >= 2) {
+            described.claim(pi, words.back() + " " + number);  // "unit 2" of "generating unit 2"
             described.claim(pi, initials + number);
             described.claim(pi, initials + " " + number);
           }

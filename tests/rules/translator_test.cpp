@@ -625,6 +625,11 @@ name = "changing_rooms"
 [[proposition]]
 name = "post_room"
 [[proposition]]
+name = "switchyard"
+[[proposition]]
+name = "generator_3"
+description = "Generating unit 3, the third generator."
+[[proposition]]
 name = "settling_tank_1"
 [[proposition]]
 name = "settling_tank_2"
@@ -674,6 +679,9 @@ const expectation glasshouse_cases[] = {
     {"", "go to CR2, then clean room 1", "F (cleanroom_2 & F cleanroom_1)"},
     {"", "B bay first, then A bay", "F (bay_b & F bay_a)"},
     {"", "reach stage 2 and stay there", "F G second_stage"},
+    // a compound's last noun where WordNet lacks the compound; a description's head noun
+    // that is a function word elsewhere, with its number
+    {"", "go to the yard, then unit 3", "F (switchyard & F generator_3)"},
     // a family with an article: one of it; its head noun a function word elsewhere
     {"", "go to a water point, either one", "F (water_point_1 | water_point_2)"},
     {"", "patrol both water points", "G F water_point_1 & G F water_point_2"},
