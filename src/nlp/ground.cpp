@@ -496,12 +496,12 @@ struct families {
       for (std::size_t k = 0; k + 1 < e.body.size(); ++k) {
         const std::string& key = lex.keys[e.body[k].front()];
         if (key.size() < 2 || detail::function_word(key) || detail::numeric_key(key)) continue;
-        auto& members = by_word[key];
-        if (std::find(members.begin(), members.end(), e.proposition) == members.end()) {
-          members.push_back(e.proposition);
-          std::sort(members.begin(), members.end());
-        }
+        by_word[key].push_back(e.proposition);
       }
+    }
+    for (auto& [word, members] : by_word) {
+      std::sort(members.begin(), members.end());
+      members.erase(std::unique(members.begin(), members.end()), members.end());
     }
     std::erase_if(by_word, [](const auto& kv) { return kv.second.size() < 2; });
   }
