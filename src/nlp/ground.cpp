@@ -572,10 +572,10 @@ std::optional<quantified> quantifier_at(const std::vector<token>& tokens, std::s
       ++k;
     }
   } else if (w == "the" || w == "these" || w == "those") {
+    // "the three blocks"; and "the benches", "the locker rooms": all of them
     q.count = count_at(i + 1);
-    if (q.count == 0) return std::nullopt;
     q.first = i + 1;
-    k = i + 2;
+    k = q.count == 0 ? i + 1 : i + 2;
   } else {
     return std::nullopt;
   }
@@ -615,7 +615,11 @@ std::vector<token> spell_out_families(const families& fam, std::vector<token> to
     if (members.empty() || plural != q->plural) continue;
     // ("a bay" where bay a is a place is that place; "a cow is calving" is no cow shed: after
     // "a" the noun is the head of every name)
-    if (tokens[i].norm == "a" || tokens[i].norm == "any") {
+    // (so must a bare plural after "the": "the benches", not "the cows" of cow sheds)
+    const bool bare_plural =
+        (tokens[i].norm == "the" || tokens[i].norm == "these" || tokens[i].norm == "those") &&
+        q->count == 0;
+    if (tokens[i].norm == "a" || tokens[i].norm == "any" || bare_plural) {
       const std::string key = detail::match_key(noun.lemma);
       const bool heads = std::all_of(members.begin(), members.end(), [&](std::uint32_t p) {
         const std::vector<token>& name = fam.names[p];
@@ -660,9 +664,13 @@ std::vector<token> spell_out_families(const families& fam, std::vector<token> to
     }
     std::size_t end = a;
     while (end < tokens.size() && !sentence_end(tokens[end])) ++end;
+    // (bare numbers after it are no names: "either society room will do, 1 or 2")
     const bool all_named = std::all_of(members.begin(), members.end(), [&](std::uint32_t p) {
       for (std::size_t at = a; at < end; ++at) {
-        if (!tokens[at].punct && names_member(at, p)) return true;
+        if (!tokens[at].punct && !detail::numeric_key(detail::match_key(tokens[at].lemma)) &&
+            names_member(at, p)) {
+          return true;
+        }
       }
       return false;
     });

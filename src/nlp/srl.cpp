@@ -139,6 +139,12 @@ void drop_described(const detail::reader& r, labelling& out) {
   drop_roles_at(out, dropped);
 }
 
+// The one addressed by a radio call or a message: "Drone, ...", "... to robot:".
+bool addressee(std::string_view w) {
+  return w == "robot" || w == "drone" || w == "rover" || w == "bot" || w == "unit" || w == "uav" ||
+         w == "agv" || w == "copter" || w == "vehicle";
+}
+
 // "You're at the post office now. Remain there.", "I need you at the front desk. Please don't
 // leave it.": where the robot is said to be already is no goal when it is to stay there.
 void drop_present_place(const detail::reader& r, labelling& out) {
@@ -165,17 +171,13 @@ void drop_present_place(const detail::reader& r, labelling& out) {
     for (std::size_t k = cl.first; k < l.first; ++k) {
       // (or the speaker with it: "We're at the waiting lounge …, please don't leave the lounge")
       you = you || r.is(k, "you") || r.is(k, "you're") || r.is(k, "youre") || r.is(k, "we're") ||
-            r.is(k, "i'm");
+            r.is(k, "i'm") ||
+            // ("The robot is stationed at the skate hire tonight. Do not leave it.")
+            (addressee(r.word(k)) && detail::is_copula(r.word(k + 1)));
     }
     if (you && !verb_in(r, cl.first, l.first, "need")) dropped.push_back(l.first);
   }
   drop_roles_at(out, dropped);
-}
-
-// The one addressed by a radio call or a message: "Drone, ...", "... to robot:".
-bool addressee(std::string_view w) {
-  return w == "robot" || w == "drone" || w == "rover" || w == "bot" || w == "unit" || w == "uav" ||
-         w == "agv" || w == "copter" || w == "vehicle";
 }
 
 // "Drone, CCR. Head to the helideck.", "Drone, the CCR here.", "Control to robot: ...",
@@ -204,12 +206,33 @@ void drop_callers(const detail::reader& r, labelling& out) {
       const std::string& text = out.ground.tokens[k].text;
       return !text.empty() && text[0] >= 'A' && text[0] <= 'Z' && r.mention(k) < 0;
     };
+    // (or right after the call: "Robot, Marek in the pits.")
     const bool from_whom =
-        start >= 3 && (r.is(start - 1, "at") || r.is(start - 1, "in") || r.is(start - 1, "from")) &&
+        start >= 3 &&
+        (r.is(start - 1, "at") || r.is(start - 1, "in") || r.is(start - 1, "on") ||
+         r.is(start - 1, "from")) &&
         named(start - 2) &&
-        (r.is(start - 3, "it's") || (start >= 4 && r.is(start - 3, "is") &&
-                                     (r.is(start - 4, "this") || r.is(start - 4, "it"))));
-    if (called || here || to_whom || from_whom) dropped.push_back(l.first);
+        (r.is(start - 3, "it's") ||
+         (start >= 4 && r.is(start - 3, "is") &&
+          (r.is(start - 4, "this") || r.is(start - 4, "it"))) ||
+         (start >= 4 && r.is(start - 3, ",") && addressee(r.word(start - 4)) && ends));
+    // ("bar manager here", "Robot, goods in staff here": a place and who speaks from it)
+    const bool whose_here = r.is(l.last + 1, "here") && r.mention(l.last) < 0 &&
+                            r.verb(l.last).kind == detail::verb_kind::none &&
+                            !out.ground.tokens[l.last].punct &&
+                            (l.last + 2 >= r.size() || detail::sentence_mark(r.word(l.last + 2)) ||
+                             r.is(l.last + 2, ","));
+    // (but a call that asks the robot over, "I need a hand in here", "come to us", names
+    // its goal)
+    bool asked_over = false;
+    for (std::size_t k = l.last + 2; k < r.size(); ++k) {
+      asked_over = asked_over || r.is(k, "us") ||
+                   (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") ||
+                                        r.verb(k - 1).kind == detail::verb_kind::motion));
+    }
+    if ((called || here || to_whom || from_whom || whose_here) && !asked_over) {
+      dropped.push_back(l.first);
+    }
   }
   drop_roles_at(out, dropped);
 }

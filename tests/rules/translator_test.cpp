@@ -565,6 +565,13 @@ const expectation station_cases[] = {
     {"", "Robot, the galley here. Head to berth 3.", "F berth_3"},
     {"", "Robot, this is Ana at the galley. Come to berth 1.", "F berth_1"},
     {"", "Robot, the galley.", "F galley"},
+    {"", "Robot, Marek in the galley. Come to berth 1, over.", "F berth_1"},
+    {"", "Robot, galley manager here. Hold your position at berth 2, over.", "G berth_2"},
+    // ... unless it asks the robot over
+    {"", "Robot, Tom in the galley. I need a hand in here. Over.", "F galley"},
+    // where the robot is said to be, then kept; "till closing" bounds nothing
+    {"", "The robot is stationed at the galley tonight. Do not leave it.", "G galley"},
+    {"", "drive to the galley and stay there till closing", "F G galley"},
     // a slip in a word that carries structure
     {"", "remian in the galley", "G galley"},
     {"", "keep visitng berth 1 and berth 2", "G F berth_1 & G F berth_2"},
@@ -668,6 +675,9 @@ const expectation glasshouse_cases[] = {
     {"", "take the post to the mailroom", "F post_room"},
     // a family of the names, said with the words they share
     {"", "patrol both glasshouses", "G F glasshouse_1 & G F glasshouse_2"},
+    {"", "keep away from the glasshouses and go to the tool shed",
+     "F tool_shed & G !glasshouse_1 & G !glasshouse_2"},
+    {"", "either settling tank will do, 1 or 2", "F (settling_tank_1 | settling_tank_2)"},
     {"", "check either settling tank, then the tool shed",
      "F ((settling_tank_1 | settling_tank_2) & F tool_shed)"},
     // a numbered name by its head noun or its initials; two letters where one goes
