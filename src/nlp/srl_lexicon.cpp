@@ -59,12 +59,13 @@ bool in(const set& s, std::string_view w) { return s.contains(w); }
 const std::vector<std::string>& structure_words() {
   static const std::vector<std::string> words = [] {
     std::vector<std::string> out = {
-        "never",        "until",      "whenever", "after",      "afterwards", "afterward",
-        "through",      "throughout", "between",  "forever",    "endlessly",  "position",
-        "always",       "without",    "before",   "please",     "around",     "repeatedly",
-        "continuously", "eventually", "finally",  "either",     "neither",    "otherwise",
-        "towards",      "inside",     "outside",  "everywhere", "nowhere",    "every",
-        "first",        "second",     "third",    "order",      "again",      "there"};
+        "never",        "until",      "whenever",  "after",      "afterwards", "afterward",
+        "through",      "throughout", "between",   "forever",    "endlessly",  "position",
+        "always",       "without",    "before",    "please",     "around",     "repeatedly",
+        "continuously", "eventually", "finally",   "either",     "neither",    "otherwise",
+        "towards",      "inside",     "outside",   "everywhere", "nowhere",    "every",
+        "first",        "second",     "third",     "order",      "again",      "there",
+        "limits",       "allowed",    "forbidden", "closed"};
     for (const auto& [lemma, entry] : verbs()) {
       const std::string v(lemma);
       if (v.size() < 4) continue;
@@ -88,20 +89,33 @@ std::string corrected_word(std::string_view w) {
   // one edit from five letters, two from eight; four letters only by a letter left out
   // ("nevr", "afer")
   const std::size_t cap = w.size() >= 8 ? 2 : 1;
+  // (of two as near, the one that begins more like it: "limts" is "limits", not "lifts")
+  const auto prefix = [&w](const std::string& s) {
+    std::size_t k = 0;
+    while (k < w.size() && k < s.size() && w[k] == s[k]) ++k;
+    return k;
+  };
   std::string best;
   std::size_t best_distance = cap + 1;
+  std::size_t best_prefix = 0;
+  bool tied = false;
   for (const std::string& s : structure_words()) {
     if (w.size() == 4 && s.size() != 5) continue;
     if (s.size() + cap < w.size() || w.size() + cap < s.size()) continue;
     const std::size_t d = edit_distance(w, s, cap);
-    if (d < best_distance) {
+    if (d > cap || d > best_distance) continue;
+    const std::size_t p = prefix(s);
+    if (d == 2 && p < 3) continue;  // (two edits only after the same first three letters)
+    if (d < best_distance || p > best_prefix) {
       best_distance = d;
       best = s;
-    } else if (d == best_distance && d <= cap && s != best && base_form(s) != base_form(best)) {
-      best.clear();  // two words as near: no correction
-      best_distance = d;
+      best_prefix = p;
+      tied = false;
+    } else if (p == best_prefix && s != best && base_form(s) != base_form(best)) {
+      tied = true;  // two words as near: no correction
     }
   }
+  if (tied) return {};
   return best_distance <= cap ? best : std::string();
 }
 

@@ -185,8 +185,8 @@ void push_word(std::vector<token>& out, std::string_view instruction, std::size_
   // Text-message spellings of the words that carry structure: "can u go", "u r in X", "stay
   // ther", "evry time", "go bak and forth".
   static const std::unordered_map<std::string_view, std::string_view> texting = {
-      {"u", "you"},      {"ya", "you"},     {"ur", "your"},
-      {"ther", "there"}, {"evry", "every"}, {"bak", "back"}};
+      {"u", "you"},      {"ya", "you"},   {"ur", "your"}, {"ther", "there"},
+      {"evry", "every"}, {"bak", "back"}, {"rm", "room"}};
   if (const auto it = texting.find(norm); it != texting.end()) norm = std::string(it->second);
   // "stay their." — "their" always has a noun after it; before the end it is "there"
   if (norm == "their") {

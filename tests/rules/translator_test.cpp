@@ -579,6 +579,10 @@ const expectation station_cases[] = {
     {"", "hold positon at berth 2", "G berth_2"},
     {"", "The galley is where you must remain.", "G galley"},
     {"", "first the gmy then berth 1", "F (gym & F berth_1)"},
+    {"", "the galley is off limts today", "G !galley"},
+    {"", "pls go to rm 2 then the galley", "F (consult_room_2 & F galley)"},
+    // (a real word is no slip: "dredging" is not "dragging")
+    {"", "There are contractors dredging the galley today. Keep away from it.", "G !galley"},
     // a word of a name after a describing word is the thing ("broken cargo"), not the place
     {"", "there is broken cargo all over, go to berth 1 instead", "F berth_1"},
     // ... and before a noun of an act or a rule it modifies that
