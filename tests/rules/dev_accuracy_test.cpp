@@ -181,13 +181,13 @@ constexpr hand_written fifth_session[] = {
     {"heldout57/backstage", 0.88},   // 78.0%, no phrases
     // written after the first two batches' changes
     {"heldout58/depot", 0.92},         // 89.3%
-    {"heldout59/sportscentre", 0.92},  // 91.3%, no phrases
-    {"heldout60/cinema", 0.81},        // 81.3%
+    {"heldout59/sportscentre", 0.94},  // 91.3%, no phrases
+    {"heldout60/cinema", 0.82},        // 81.3%
     {"heldout61/recycling", 0.91},     // 88.7%, no phrases
     // written after the first three batches' changes
     {"heldout62/firestation", 0.90},  // 91.3%
     {"heldout63/kitchen", 0.91},      // 92.0%, no phrases
-    {"heldout64/orchard", 0.90},      // 90.0%
+    {"heldout64/orchard", 0.91},      // 90.0%
     {"heldout65/carpark", 0.86},      // 85.3%, no phrases
     // written after the first four batches' changes
     {"heldout66/marina", 0.93},    // 79.3%
@@ -195,7 +195,7 @@ constexpr hand_written fifth_session[] = {
     {"heldout68/newsroom", 0.92},  // 93.3%
     {"heldout69/dairy", 0.95},     // 97.3%, no phrases
     // written after the first five batches' changes
-    {"heldout70/services", 0.91},    // 90.7%
+    {"heldout70/services", 0.92},    // 90.7%
     {"heldout71/cathedral", 0.86},   // 88.7%, no phrases
     {"heldout72/printworks", 0.89},  // 91.3%
     {"heldout73/rescue", 0.85},      // 87.3%, no phrases
@@ -203,21 +203,21 @@ constexpr hand_written fifth_session[] = {
     {"heldout74/observatory", 0.95},  // 97.3%
     {"heldout75/depot", 0.80},        // 76.7%, no phrases
     {"heldout76/pharma", 0.91},       // 75.3%
-    {"heldout77/festival", 0.87},     // 82.0%, no phrases
+    {"heldout77/festival", 0.88},     // 82.0%, no phrases
     // written after the first seven batches' changes
-    {"heldout78/ferry", 0.95},        // 96.0%
+    {"heldout78/ferry", 0.96},        // 96.0%
     {"heldout79/engbuilding", 0.88},  // 90.0%, no phrases
     {"heldout80/quarry", 0.90},       // 90.7%
     {"heldout81/carehome", 0.86},     // 87.3%, no phrases
     // written after the first eight batches' changes
     {"heldout82/laundry", 0.92},   // 94.7%
-    {"heldout83/cityhall", 0.90},  // 86.7%, no phrases
+    {"heldout83/cityhall", 0.91},  // 86.7%, no phrases
     {"heldout84/yard", 0.84},      // 73.3%
     {"heldout85/bakery", 0.96},    // 88.7%, no phrases
     // written after the first nine batches' changes
-    {"heldout86/arena", 0.87},  // 89.3%
+    {"heldout86/arena", 0.91},  // 89.3%
     {"heldout87/dam", 0.86},    // 80.7%, no phrases
-    {"heldout88/union", 0.89},  // 91.3%
+    {"heldout88/union", 0.90},  // 91.3%
     {"heldout89/vet", 0.84},    // 70.0%, no phrases
 };
 
