@@ -219,6 +219,11 @@ constexpr hand_written fifth_session[] = {
     {"heldout87/dam", 0.86},    // 80.7%, no phrases
     {"heldout88/union", 0.90},  // 91.3%
     {"heldout89/vet", 0.84},    // 70.0%, no phrases
+    // written after all of the session's changes: the final translator's first looks
+    {"heldout90/museum", 0.94},    // 96.0%
+    {"heldout91/hostel", 0.90},    // 92.0%, no phrases
+    {"heldout92/port", 0.89},      // 91.3%
+    {"heldout93/softplay", 0.74},  // 76.0%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
