@@ -222,17 +222,16 @@ void drop_callers(const detail::reader& r, labelling& out) {
                             !out.ground.tokens[l.last].punct &&
                             (l.last + 2 >= r.size() || detail::sentence_mark(r.word(l.last + 2)) ||
                              r.is(l.last + 2, ","));
+    if (!(called || here || to_whom || from_whom || whose_here)) continue;
     // (but a call that asks the robot over, "I need a hand in here", "come to us", names
     // its goal)
     bool asked_over = false;
-    for (std::size_t k = l.last + 2; k < r.size(); ++k) {
-      asked_over = asked_over || r.is(k, "us") ||
-                   (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") ||
-                                        r.verb(k - 1).kind == detail::verb_kind::motion));
+    for (std::size_t k = l.last + 2; k < r.size() && !asked_over; ++k) {
+      asked_over =
+          r.is(k, "us") || (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") ||
+                                                r.verb(k - 1).kind == detail::verb_kind::motion));
     }
-    if ((called || here || to_whom || from_whom || whose_here) && !asked_over) {
-      dropped.push_back(l.first);
-    }
+    if (!asked_over) dropped.push_back(l.first);
   }
   drop_roles_at(out, dropped);
 }
