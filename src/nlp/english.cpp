@@ -146,36 +146,43 @@ std::string synset_at(long offset) {
 
 }  // namespace
 
-// The lexicographer file of a noun's first sense (data.noun: synset_offset lex_filenum ...),
-// -1 when WordNet has no such noun.
-int first_sense_file(std::string_view lemma) {
+namespace {
+
+// The lexicographer files of a noun's first two senses (data.noun: synset_offset lex_filenum
+// ...), -1 where WordNet has none. Read once per lemma: the grounder asks of the words of every
+// instruction, so each answer is kept rather than sought in data.noun again.
+std::array<int, 2> sense_files(std::string_view lemma) {
   const auto it = loaded().nouns.find(lemma);
-  if (it == loaded().nouns.end() || it->second[0] == 0) return -1;
+  if (it == loaded().nouns.end()) return {-1, -1};
+  static std::unordered_map<std::string, std::array<int, 2>, word_hash, std::equal_to<>> known;
   const std::lock_guard lock(data_mutex);
-  const std::string line = synset_at(it->second[0]);
-  const std::size_t sp = line.find(' ');
-  return sp == std::string::npos ? -1 : std::atoi(line.c_str() + sp + 1);
+  if (const auto k = known.find(lemma); k != known.end()) return k->second;
+  std::array<int, 2> files{-1, -1};
+  for (std::size_t s = 0; s < files.size(); ++s) {
+    if (it->second[s] == 0) continue;
+    const std::string line = synset_at(it->second[s]);
+    const std::size_t sp = line.find(' ');
+    if (sp != std::string::npos) files[s] = std::atoi(line.c_str() + sp + 1);
+  }
+  known.emplace(std::string(lemma), files);
+  return files;
 }
+
+}  // namespace
 
 bool names_a_being(std::string_view lemma) {
   // person 18, animal 5, plant 20, food 13, body 8, group 14 — unless its second sense is a
   // made thing or a location ("powerhouse": an energetic person, then a power station)
-  const int file = first_sense_file(lemma);
-  if (!(file == 18 || file == 5 || file == 20 || file == 13 || file == 8 || file == 14))
-    return false;
-  const auto it = loaded().nouns.find(lemma);
-  if (it == loaded().nouns.end() || it->second[1] == 0) return true;
-  const std::lock_guard lock(data_mutex);
-  const std::string line = synset_at(it->second[1]);
-  const std::size_t sp = line.find(' ');
-  const int second = sp == std::string::npos ? -1 : std::atoi(line.c_str() + sp + 1);
-  return second != 6 && second != 15;
+  const auto [first, second] = sense_files(lemma);
+  const bool being =
+      first == 18 || first == 5 || first == 20 || first == 13 || first == 8 || first == 14;
+  return being && second != 6 && second != 15;
 }
 
 bool names_an_abstraction(std::string_view lemma) {
   // act 4, attribute 7, cognition 9, communication 10, event 11, feeling 12, motive 16,
   // phenomenon 19, process 22, quantity 23, relation 24, state 26, time 28
-  const int file = first_sense_file(lemma);
+  const int file = sense_files(lemma)[0];
   return file == 4 || file == 7 || file == 9 || file == 10 || file == 11 || file == 12 ||
          file == 16 || file == 19 || file == 22 || file == 23 || file == 24 || file == 26 ||
          file == 28;

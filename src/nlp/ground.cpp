@@ -639,17 +639,18 @@ std::vector<token> spell_out_families(const families& fam, std::vector<token> to
     // A noun that goes on is one place ("either apartment 2b", "both gate keepers"); a family
     // whose places are all named later in the sentence is only their heading ("both halls, A
     // and B", "both rocks need sampling, alpha and bravo").
-    const auto shared_word = [&](const std::string& key) {
-      return std::all_of(members.begin(), members.end(), [&](std::uint32_t p) {
-        return std::any_of(fam.names[p].begin(), fam.names[p].end(),
-                           [&](const token& t) { return detail::match_key(t.lemma) == key; });
-      });
-    };
-    const auto names_member = [&](std::size_t at, std::uint32_t p) {
-      const std::string key = detail::match_key(tokens[at].lemma);
-      return !shared_word(key) &&
-             std::any_of(fam.names[p].begin(), fam.names[p].end(),
-                         [&](const token& t) { return detail::match_key(t.lemma) == key; });
+    // (each member's own words: those of its name that not every member's name has)
+    std::vector<std::unordered_set<std::string>> own(members.size());
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      for (const token& t : fam.names[members[m]]) own[m].insert(detail::match_key(t.lemma));
+    }
+    for (const std::string& key : std::unordered_set<std::string>(own[0])) {
+      if (std::all_of(own.begin(), own.end(), [&](const auto& o) { return o.contains(key); })) {
+        for (auto& o : own) o.erase(key);
+      }
+    }
+    const auto names_member = [&](std::size_t at, std::size_t m) {
+      return own[m].contains(detail::match_key(tokens[at].lemma));
     };
     std::size_t a = q->noun + 1;
     const auto code = [](const std::string& w) {  // "A", "2b": a letter or a number names one
@@ -658,22 +659,23 @@ std::vector<token> spell_out_families(const families& fam, std::vector<token> to
     };
     if (a < tokens.size() && !tokens[a].punct &&
         (code(tokens[a].text) || fam.by_word.contains(detail::match_key(tokens[a].lemma)) ||
-         std::any_of(members.begin(), members.end(),
-                     [&](std::uint32_t p) { return names_member(a, p); }))) {
+         std::any_of(own.begin(), own.end(), [&](const auto& o) {
+           return o.contains(detail::match_key(tokens[a].lemma));
+         }))) {
       continue;
     }
     std::size_t end = a;
     while (end < tokens.size() && !sentence_end(tokens[end])) ++end;
     // (bare numbers after it are no names: "either society room will do, 1 or 2")
-    const bool all_named = std::all_of(members.begin(), members.end(), [&](std::uint32_t p) {
-      for (std::size_t at = a; at < end; ++at) {
-        if (!tokens[at].punct && !detail::numeric_key(detail::match_key(tokens[at].lemma)) &&
-            names_member(at, p)) {
-          return true;
-        }
+    bool all_named = true;
+    for (std::size_t m = 0; m < members.size() && all_named; ++m) {
+      bool named = false;
+      for (std::size_t at = a; at < end && !named; ++at) {
+        named = !tokens[at].punct && !detail::numeric_key(detail::match_key(tokens[at].lemma)) &&
+                names_member(at, m);
       }
-      return false;
-    });
+      all_named = named;
+    }
     if (all_named) continue;
     std::vector<token> list;
     for (std::size_t m = 0; m < members.size(); ++m) {

@@ -116,6 +116,22 @@ std::vector<std::string> word_keys(std::string_view text) {
   return out;
 }
 
+// Where a word written as one splits into two nouns, the first at least `from` letters and the
+// second at least three ("glass|house", "switch|yard", "clean|room"); 0 where none does.
+std::size_t noun_split(const std::string& w, std::size_t from) {
+  for (std::size_t k = from; k + 3 <= w.size(); ++k) {
+    if (is_english_noun(w.substr(0, k)) && is_english_noun(w.substr(k))) return k;
+  }
+  return 0;
+}
+
+// The digits a key begins with: "2" of "2nd" and of "2".
+std::string leading_digits(std::string_view key) {
+  std::size_t k = 0;
+  while (k < key.size() && key[k] >= '0' && key[k] <= '9') ++k;
+  return std::string(key.substr(0, k));
+}
+
 // Two-letter words of everyday English that are no initials ("am", "ok", "ex").
 bool common_two_letter_word(std::string_view w) {
   static const std::unordered_set<std::string_view> words = {
@@ -226,14 +242,6 @@ description_words read_description(std::string_view text) {
     const std::string key = key_of(k);
     return key.size() >= 2 && !function_word(key) && !numeric_key(key);
   };
-  auto digits = [](const std::string& key) {
-    std::string d;
-    for (const char c : key) {
-      if (c < '0' || c > '9') break;
-      d += c;
-    }
-    return d;
-  };
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     if (content(k)) out.words.insert(key_of(k));
     // ("Fermentation tank 1, the first fermentation vessel")
@@ -247,21 +255,22 @@ description_words read_description(std::string_view text) {
         ++end;
       }
       if (end < tokens.size() && !tokens[end].punct && numeric_key(key_of(end)) &&
-          !digits(key_of(end)).empty() && digits(key_of(end)) == key_of(end)) {
+          leading_digits(key_of(end)) == key_of(end)) {
         std::vector<std::string> phrase;
         for (std::size_t j = k; j < end; ++j) phrase.push_back(key_of(j));
         out.numbered.emplace_back(std::move(phrase), key_of(end));
       }
     }
     const std::string_view w = tokens[k].norm;
-    if (w == "the" && k + 2 < tokens.size() && numeric_key(key_of(k + 1)) &&
-        digits(key_of(k + 1)) != key_of(k + 1) && !digits(key_of(k + 1)).empty()) {
+    const std::string ordinal = k + 2 < tokens.size() ? key_of(k + 1) : std::string();
+    if (w == "the" && numeric_key(ordinal) && leading_digits(ordinal) != ordinal &&
+        !leading_digits(ordinal).empty()) {
       std::size_t end = k + 2;
       while (content(end) && end < k + 5) ++end;
       if (end > k + 2 && !tokens[end - 1].punct) {
         std::vector<std::string> phrase;
         for (std::size_t j = k + 2; j < end; ++j) phrase.push_back(key_of(j));
-        out.numbered.emplace_back(std::move(phrase), digits(key_of(k + 1)));
+        out.numbered.emplace_back(std::move(phrase), leading_digits(ordinal));
       }
     }
     if (w != "the" && w != "a" && w != "an" && w != "its" && w != "their") continue;
@@ -623,13 +632,10 @@ lexicon::lexicon(const domain& d) {
       if (lemma.find('_') != std::string::npos || lemma.size() < 7) continue;
       // (its last noun even where WordNet lacks the compound: "the yard" of a switchyard)
       const bool listed = is_english_noun(lemma);
-      for (std::size_t k = 4; k + 3 <= lemma.size(); ++k) {
+      if (const std::size_t k = noun_split(lemma, 4); k != 0) {
         const std::string head = lemma.substr(0, k);
-        if (is_english_noun(head) && is_english_noun(lemma.substr(k))) {
-          if (listed && !function_word(head)) parts_of[pi].push_back(head);
-          tails_of[pi].push_back(lemma.substr(k));
-          break;
-        }
+        if (listed && !function_word(head)) parts_of[pi].push_back(head);
+        tails_of[pi].push_back(lemma.substr(k));
       }
     }
     for (const auto& phrase : plain_phrases[pi]) {
@@ -676,10 +682,7 @@ lexicon::lexicon(const domain& d) {
         spoken.claim(pi, letters + number);
         spoken.claim(pi, letters + " " + number);
         spoken.claim(pi, phrase[phrase.size() - 2].back() + " " + number);
-      }
-      if (numbered && phrase.size() >= 3) {
-        // ("consult 1" for "consult room 1": the modifier with the number)
-        spoken.claim(pi, phrase[0].back() + " " + phrase.back().front());
+        spoken.claim(pi, phrase[0].back() + " " + number);  // "consult 1" for "consult room 1"
       }
       // (a word written as one that is a letter and a noun, said apart: "x ray room", "x ray"
       // for "xray room" — "x-ray" is two tokens)
@@ -699,14 +702,11 @@ lexicon::lexicon(const domain& d) {
         // (a numbered compound by its parts: "clean room 1", "cr1", "cr 1" for "cleanroom 1")
         const std::string& w = phrase[0].back();
         const std::string& number = phrase[1].front();
-        for (std::size_t k = 3; k + 3 <= w.size(); ++k) {
-          if (is_english_noun(w.substr(0, k)) && is_english_noun(w.substr(k))) {
-            const std::string letters = {w[0], w[k]};
-            spoken.claim(pi, w.substr(0, k) + " " + w.substr(k) + " " + number);
-            spoken.claim(pi, letters + number);
-            spoken.claim(pi, letters + " " + number);
-            break;
-          }
+        if (const std::size_t k = noun_split(w, 3); k != 0) {
+          const std::string letters = {w[0], w[k]};
+          spoken.claim(pi, w.substr(0, k) + " " + w.substr(k) + " " + number);
+          spoken.claim(pi, letters + number);
+          spoken.claim(pi, letters + " " + number);
         }
       }
       // (a lettered name with its letter first, in capitals: "C bay", "A bay" for "bay a")
@@ -721,11 +721,7 @@ lexicon::lexicon(const domain& d) {
       // (a name that opens with an ordinal, by its number: "stage 2" for "second stage")
       if (phrase.size() >= 2 && numeric_key(phrase[0].front()) && phrase[0].front().size() > 1 &&
           !(phrase[0].front().back() >= '0' && phrase[0].front().back() <= '9')) {
-        std::string digits;
-        for (const char c : phrase[0].front()) {
-          if (c < '0' || c > '9') break;
-          digits += c;
-        }
+        const std::string digits = leading_digits(phrase[0].front());
         std::string rest;
         for (std::size_t k = 1; k < phrase.size(); ++k) rest += phrase[k].back() + " ";
         if (!digits.empty()) spoken.claim(pi, rest + digits);
@@ -840,6 +836,10 @@ lexicon::lexicon(const domain& d) {
   }
   // (a word of another compound name is that place, not this one's synonym: "the slip" is
   // the slipway, though WordNet has "slip" for a berth)
+  std::unordered_map<std::string, std::size_t> tail_count;  // how many propositions end so
+  for (const auto& tails : tails_of) {
+    for (const std::string& t : std::set<std::string>(tails.begin(), tails.end())) ++tail_count[t];
+  }
   auto part_of_another = [&](const std::string& w, std::uint32_t pi) {
     for (std::uint32_t qi = 0; qi < parts_of.size(); ++qi) {
       if (qi != pi &&
@@ -885,10 +885,7 @@ lexicon::lexicon(const domain& d) {
     // way" of a slipway)
     for (const std::string& tail : tails_of[pi]) {
       if (tail.size() < 4 || function_word(tail) || names_a_being(tail) || others_use(tail, pi) ||
-          synonyms.users.contains(tail) ||
-          std::count_if(tails_of.begin(), tails_of.end(), [&](const std::vector<std::string>& t) {
-            return std::find(t.begin(), t.end(), tail) != t.end();
-          }) > 1) {
+          synonyms.users.contains(tail) || tail_count[tail] > 1) {
         continue;
       }
       if (auto compiled = compile_phrase(std::string(after_article) + tail); compiled) {
@@ -981,12 +978,7 @@ lexicon::lexicon(const domain& d) {
           modifiers.push_back(phrase[0].front());
         }
         // (a compound's last noun: "house" of "glasshouse")
-        for (std::size_t k = 3; k + 3 <= head.size(); ++k) {
-          if (is_english_noun(head.substr(0, k)) && is_english_noun(head.substr(k))) {
-            heads.push_back(head.substr(k));
-            break;
-          }
-        }
+        if (const std::size_t k = noun_split(head, 3); k != 0) heads.push_back(head.substr(k));
       }
       for (const std::string& w : said[pi].words) {
         if (plain_words[pi].contains(w) || !own_word(w, pi) || w.size() < 3 || !lower_word(w))
