@@ -251,9 +251,10 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   if (!e.context.empty()) {
     // Read after an article ("the camp" of "campsite"), it is not the first noun of a compound
     // itself ("the water tower").
-    return !(i + 1 < tokens.size() && !tokens[i + 1].punct &&
-             !detail::function_word(tokens[i + 1].lemma) &&
-             detail::is_english_noun(tokens[i + 1].lemma));
+    const std::size_t after = i + e.body.size();
+    return !(after < tokens.size() && !tokens[after].punct &&
+             !detail::function_word(tokens[after].lemma) &&
+             detail::is_english_noun(tokens[after].lemma));
   }
   // A lone word in the plural names things ("moving containers" in a port whose place is
   // "container terminal"), an inflected one a verb ("dad is cooking" with a "cooking area") —
@@ -337,7 +338,7 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
     return false;
   }
   const bool inflected =
-      written != t.lemma && written != e.phrase && written != e.written &&
+      e.body.size() == 1 && written != t.lemma && written != e.phrase && written != e.written &&
       (e.written.empty() || bare(written) != bare(e.written)) &&
       (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"));
   // An item of a list of places stands where one goes: "gym, galley, quarters, cupola", "the

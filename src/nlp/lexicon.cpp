@@ -227,7 +227,50 @@ struct description_words {
   std::set<std::string> words;
   /// A noun phrase said with a number: "the first fermentation vessel", "Fermentation tank 1".
   std::vector<std::pair<std::vector<std::string>, std::string>> numbered;
+  /// Other names in parentheses after a word: "The parade ring (the paddock)", "The loading bay
+  /// (loading dock, goods in)", by the key of the word before them.
+  std::vector<std::pair<std::string, std::string>> aliases;
 };
+
+// The other names a description gives in parentheses after the word at `open - 1`: each of
+// one to four words, separated by commas, "or" or slashes, without its article; none that
+// opens with a function word ("(where the horses wait)") or is one word that is no noun
+// ("(optional)").
+void read_aliases(const std::vector<token>& tokens, std::size_t open,
+                  std::vector<std::pair<std::string, std::string>>& out,
+                  const std::string& before) {
+  std::size_t close = open + 1;
+  while (close < tokens.size() && close < open + 14 && tokens[close].norm != ")") ++close;
+  if (close >= tokens.size() || tokens[close].norm != ")") return;
+  std::vector<std::string> part;
+  auto flush = [&] {
+    while (!part.empty() && (part.front() == "the" || part.front() == "a" || part.front() == "an" ||
+                             part.front() == "also" || part.front() == "aka")) {
+      part.erase(part.begin());
+    }
+    const bool fits =
+        !part.empty() && part.size() <= 4 && !function_word(part.front()) &&
+        !numeric_key(part.front()) &&
+        (part.size() > 1 || is_english_noun(singular_noun(part[0])) || !is_english_word(part[0]));
+    if (fits) {
+      std::string text;
+      for (const std::string& w : part) text += (text.empty() ? "" : " ") + w;
+      out.emplace_back(before, std::move(text));
+    }
+    part.clear();
+  };
+  for (std::size_t k = open + 1; k < close; ++k) {
+    const std::string& w = tokens[k].norm;
+    if (w == "," || w == "/" || w == "or" || w == ";") {
+      flush();
+    } else if (tokens[k].punct && w != "'" && w != "-") {
+      return;  // (a sentence in parentheses names nothing)
+    } else {
+      part.push_back(w);
+    }
+  }
+  flush();
+}
 
 description_words read_description(std::string_view text) {
   description_words out;
@@ -244,6 +287,9 @@ description_words read_description(std::string_view text) {
   };
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     if (content(k)) out.words.insert(key_of(k));
+    if (tokens[k].norm == "(" && k > 0 && content(k - 1)) {
+      read_aliases(tokens, k, out.aliases, key_of(k - 1));
+    }
     // ("Fermentation tank 1, the first fermentation vessel")
     if ((k == 0 || tokens[k - 1].punct) && content(k)) {
       std::size_t end = k;
@@ -451,6 +497,9 @@ lexicon::lexicon(const domain& d) {
   // Plain (context-free) phrases per proposition, to find the distinctive words.
   std::vector<std::set<std::string>> plain_words(d.propositions.size());
   std::vector<std::set<std::string>> single_words(d.propositions.size());
+  // (the words of the names themselves, not the phrases listed, and their head nouns)
+  std::vector<std::set<std::string>> name_words(d.propositions.size());
+  std::vector<std::set<std::string>> name_heads(d.propositions.size());
   std::vector<std::vector<std::vector<slot_words>>> plain_phrases(d.propositions.size());
   std::vector<std::unordered_map<std::string, std::string>> written_as(d.propositions.size());
   auto add = [&](std::uint32_t prop, const phrase_pattern& p, std::string phrase, bool derived) {
@@ -486,13 +535,21 @@ lexicon::lexicon(const domain& d) {
       phrases.push_back(prop.name);
       if (const std::string split = split_name(prop.name); split != prop.name) phrases.push_back(split);
     }
+    const std::size_t names = phrases.size();
     phrases.insert(phrases.end(), prop.phrases.begin(), prop.phrases.end());
-    for (const auto& text : phrases) {
+    for (std::size_t t = 0; t < phrases.size(); ++t) {
+      const std::string& text = phrases[t];
       auto compiled = compile_phrase(text);
       if (!compiled) continue;  // parse_domain rejects these; an in-memory domain skips them
       if (compiled->context.empty()) {
         for (const auto& s : compiled->body) {
-          for (const auto& k : s) plain_words[pi].insert(k);
+          for (const auto& k : s) {
+            plain_words[pi].insert(k);
+            if (t < names) name_words[pi].insert(k);
+          }
+        }
+        if (t < names) {
+          for (const auto& k : compiled->body.back()) name_heads[pi].insert(k);
         }
         // (and the plurals as written, by their keys: "toilets" of "portable toilets"; not
         // "cooking" of "cooking area", which is as often a verb)
@@ -562,9 +619,22 @@ lexicon::lexicon(const domain& d) {
   for (std::uint32_t pi = 0; pi < plain_words.size(); ++pi) {
     for (const auto& w : plain_words[pi]) word_users[w].push_back(pi);
   }
+  // (and so does the head noun of one proposition's name that the others use only in the
+  // phrases they list, and not in their descriptions: "the shop" is the visitor shop, not the
+  // cooperage, "the cooper's shop"; but "station" is not the packing station's alone where the
+  // battery swap is "the battery swap station where ...")
+  auto sole_name_head = [&](const std::string& w, std::uint32_t pi) {
+    if (!name_heads[pi].contains(w)) return false;
+    const std::vector<std::uint32_t>& users = word_users[w];
+    return std::none_of(users.begin(), users.end(), [&](std::uint32_t q) {
+      return q != pi && (name_words[q].contains(w) ||
+                         read_description(d.propositions[q].description).words.contains(w));
+    });
+  };
   for (std::uint32_t pi = 0; pi < plain_words.size(); ++pi) {
     for (const auto& w : plain_words[pi]) {
-      if (word_users[w].size() != 1 || single_words[pi].contains(w)) continue;
+      if ((word_users[w].size() != 1 && !sole_name_head(w, pi)) || single_words[pi].contains(w))
+        continue;
       // (a room number of three digits or more does: "bring it to 310")
       const bool long_number = numeric_key(w) && w.size() >= 3 && w.back() >= '0' && w.back() <= '9';
       // (and so does a code of digits and letters: "2b" of "apartment 2b", "b7" of "gate b7")
@@ -683,6 +753,10 @@ lexicon::lexicon(const domain& d) {
         spoken.claim(pi, letters + " " + number);
         spoken.claim(pi, phrase[phrase.size() - 2].back() + " " + number);
         spoken.claim(pi, phrase[0].back() + " " + number);  // "consult 1" for "consult room 1"
+        // ("the second block" for "stable block 2"; after an article, as "first" opens a
+        // list too: "first tank two, then …")
+        const std::string ordinal = ordinal_form({phrase[phrase.size() - 2], phrase.back()});
+        if (!ordinal.empty()) spoken.claim(pi, std::string(after_article) + ordinal);
       }
       // (a word written as one that is a letter and a noun, said apart: "x ray room", "x ray"
       // for "xray room" — "x-ray" is two tokens)
@@ -989,6 +1063,12 @@ lexicon::lexicon(const domain& d) {
         const std::string& noun = phrase.back();
         if (plain_words[pi].contains(noun) || !own_word(noun, pi) || names_a_being(noun)) continue;
         for (const std::string& m : modifiers) described.claim(pi, m + " " + noun);
+      }
+    }
+    // (the other names it gives in parentheses after the name: "The parade ring (the paddock)")
+    for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
+      for (const auto& [before, alias] : said[pi].aliases) {
+        if (plain_words[pi].contains(before)) described.claim(pi, alias);
       }
     }
     // (a numbered place said with its number: "fermentation vessel 1", "fv1", "fv 1")

@@ -119,6 +119,12 @@ void resolve_pronouns(grounding& g) {
         is_staying_word(g.tokens[i - 2].norm)) {
       return true;
     }
+    // "hold position there", "hold your position here"
+    if ((w == "there" || w == "here") && i >= 2 && (prev == "position" || prev == "station")) {
+      const std::string_view before = g.tokens[i - 2].norm;
+      const bool own = before == "your" || before == "its" || before == "the";
+      if (before == "hold" || (own && i >= 3 && g.tokens[i - 3].norm == "hold")) return true;
+    }
     // "hover over it", "stay in it", "wait at it"
     if ((w == "it" || w == "there") && i >= 2 && is_staying_word(g.tokens[i - 2].norm) &&
         (prev == "over" || prev == "at" || prev == "in" || prev == "on" || prev == "above" ||

@@ -662,6 +662,19 @@ name = "second_stage"
 name = "water_point_1"
 [[proposition]]
 name = "water_point_2"
+[[proposition]]
+name = "loading_bay"
+description = "The loading bay (the delivery dock, goods yard) behind the shop."
+[[proposition]]
+name = "gift_shop"
+[[proposition]]
+name = "cafe"
+phrases = ["coffee shop"]
+description = "The cafe by the lake."
+[[proposition]]
+name = "nursery_bed_1"
+[[proposition]]
+name = "nursery_bed_2"
 )toml";
 
 const expectation glasshouse_cases[] = {
@@ -699,6 +712,14 @@ const expectation glasshouse_cases[] = {
     // a family with an article: one of it; its head noun a function word elsewhere
     {"", "go to a water point, either one", "F (water_point_1 | water_point_2)"},
     {"", "patrol both water points", "G F water_point_1 & G F water_point_2"},
+    // the other names a description gives in parentheses
+    {"", "meet the van at the delivery dock", "F loading_bay"},
+    {"", "the goods yard or the tool shed", "F (loading_bay | tool_shed)"},
+    // a name's head noun that another place has only in a phrase it lists
+    {"", "go to the shop, then the coffee shop", "F (gift_shop & F cafe)"},
+    // a three-word numbered name by its ordinal and head noun, after an article
+    {"", "water the second bed, then the first bed", "F (nursery_bed_2 & F nursery_bed_1)"},
+    {"", "go to the tool shed and hold your position there", "F G tool_shed"},
 };
 
 TEST(rules_translator, new_domain_from_descriptions) {
