@@ -337,10 +337,15 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
       next[0] <= '9') {
     return false;
   }
-  const bool inflected =
-      e.body.size() == 1 && written != t.lemma && written != e.phrase && written != e.written &&
-      (e.written.empty() || bare(written) != bare(e.written)) &&
-      (written.ends_with('s') || written.ends_with("ing") || written.ends_with("ed"));
+  // (a name's word in -ing said in another form is the verb: "we'll load you up" beside a
+  // loading bay)
+  if (e.body.size() == 1 && e.written.ends_with("ing") && bare(written) != bare(e.written)) {
+    return false;
+  }
+  const bool inflected = e.body.size() == 1 && written != t.lemma && written != e.phrase &&
+                         (written.ends_with("ing") || written.ends_with("ed") ||
+                          (written.ends_with('s') && written != e.written &&
+                           (e.written.empty() || bare(written) != bare(e.written))));
   // An item of a list of places stands where one goes: "gym, galley, quarters, cupola", "the
   // bay, then packing."
   auto list_item = [&] {

@@ -556,7 +556,9 @@ lexicon::lexicon(const domain& d) {
         std::string spaced = text;
         std::replace(spaced.begin(), spaced.end(), '_', ' ');
         for (const token& t : tokenize(spaced)) {
-          if (!t.punct && t.norm.ends_with('s') && t.norm != match_key(t.lemma)) {
+          // (and a word in -ing as written: "loading" of "loading bay" is not "load")
+          if (!t.punct && (t.norm.ends_with('s') || t.norm.ends_with("ing")) &&
+              t.norm != match_key(t.lemma)) {
             written_as[pi][match_key(t.lemma)] = t.norm;
           }
         }

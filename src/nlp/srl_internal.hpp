@@ -38,6 +38,7 @@ class reader {
   }
 
   [[nodiscard]] std::size_t size() const { return g_.tokens.size(); }
+  [[nodiscard]] const std::vector<token>& tokens() const { return g_.tokens; }
   [[nodiscard]] std::string_view word(std::size_t i) const {
     return i < size() ? std::string_view(g_.tokens[i].norm) : std::string_view();
   }

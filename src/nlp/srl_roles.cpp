@@ -70,7 +70,15 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
             w == "circling" || w == "alternate" || w == "alternating" || w == "shuttle" ||
             w == "shuttling" || w == "rotate" || w == "rotating") &&
            (nx == "between" || nx == "through" || nx == "among" || nx == "around" ||
-            nx == "from"))) {
+            nx == "from")) ||
+          // "shuttle water between X and Y", "ferry the trays between X and Y"
+          ((w == "shuttle" || w == "shuttling" || w == "ferry" || w == "ferrying") && [&] {
+            for (std::size_t k = i + 1; k <= i + 4 && k < r.size(); ++k) {
+              if (r.mention(k) >= 0 || r.tokens()[k].punct) return false;
+              if (r.is(k, "between")) return true;
+            }
+            return false;
+          }())) {
         repeat_clause[c] = true;
       }
     }

@@ -107,6 +107,16 @@ bool dropping_off(const reader& r, std::size_t i) {
   return false;
 }
 
+// "a pallet of bags waiting at X", "the parcels sitting at Y": a staying word in -ing right
+// after a noun tells where the thing is, not where to stay.
+bool describes_a_thing(const reader& r, std::size_t i) {
+  if (i == 0 || !r.word(i).ends_with("ing")) return false;
+  const token& prev = r.tokens()[i - 1];
+  return !prev.punct && r.verb(i - 1).kind == verb_kind::none &&
+         !detail::function_word(detail::match_key(prev.lemma)) && prev.norm.size() > 3 &&
+         prev.norm.ends_with('s') && prev.norm != prev.lemma && detail::is_english_noun(prev.lemma);
+}
+
 cues read_cues(const reader& r, std::size_t from, std::size_t to) {
   cues c;
   for (std::size_t i = from; i < to; ++i) {
@@ -148,7 +158,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                !(std::string_view(v.lemma) == "keep" && next == "on" &&
                  r.word(i + 2).ends_with("ing") && r.verb(i + 2).kind != verb_kind::none &&
                  !is_staying_word(r.word(i + 2))) &&
-               !(i > 0 && (r.is(i - 1, "is") || r.is(i - 1, "are") || r.is(i - 1, "was")))) {
+               !(i > 0 && (r.is(i - 1, "is") || r.is(i - 1, "are") || r.is(i - 1, "was"))) &&
+               !describes_a_thing(r, i)) {
       // ("keep visiting X" is a repetition, not a place to stay; "the professor is waiting
       // at X" describes someone else)
       c.maintain = true;
@@ -158,7 +169,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                (next == "there" || next == "here" || next == "at" || next == "in" ||
                 next == "tight" ||  // "sit tight at X"
                 next == "on" || next == "over" || next == "above" || next == "by" ||
-                next == "inside" || next == "around" || next == "about")) {
+                next == "inside" || next == "around" || next == "about") &&
+               !describes_a_thing(r, i)) {
       c.maintain = true;  // "hover there", "park here", "keep hovering at X"
     } else if (w == "stop" && (next == "there" || next == "here") && r.mention(i + 1) >= 0) {
       c.maintain = true;  // "stop there" at the end of a plan (the pronoun names the place)

@@ -720,6 +720,14 @@ const expectation glasshouse_cases[] = {
     // a three-word numbered name by its ordinal and head noun, after an article
     {"", "water the second bed, then the first bed", "F (nursery_bed_2 & F nursery_bed_1)"},
     {"", "go to the tool shed and hold your position there", "F G tool_shed"},
+    // a staying word right after a noun tells where a thing is
+    {"", "there are crates waiting at the loading bay. go and collect them", "F loading_bay"},
+    {"", "the seedlings sitting at the tool shed need water, go there", "F tool_shed"},
+    // a name's word in -ing said as a verb is the verb
+    {"", "stay in the tool shed, we will load you there", "G tool_shed"},
+    // shuttling a thing between two places
+    {"", "shuttle the hoses between the tool shed and the gift shop",
+     "G F tool_shed & G F gift_shop"},
 };
 
 TEST(rules_translator, new_domain_from_descriptions) {
