@@ -244,9 +244,11 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
         e.body.size() == 1 && e.phrase.size() == 2 &&
         (before == "and" || before == "or" || before == "then" || before == "between" ||
          (i == 0 && (next == "first" || next == "then" || next == "and")));
+    // ("keep out of hq", "away from the qm's")
+    const bool out_of = before == "of" && i >= 2 && tokens[i - 2].norm == "out";
     return capitals || listed || located_after(tokens, i) || detail::is_path_preposition(before) ||
            before == "to" || before == "at" || before == "near" || before == "into" ||
-           before == "towards";
+           before == "towards" || before == "from" || out_of;
   }
   if (!e.context.empty()) {
     // Read after an article ("the camp" of "campsite"), it is not the first noun of a compound

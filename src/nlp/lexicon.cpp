@@ -230,6 +230,9 @@ struct description_words {
   /// Other names in parentheses after a word: "The parade ring (the paddock)", "The loading bay
   /// (loading dock, goods in)", by the key of the word before them.
   std::vector<std::pair<std::string, std::string>> aliases;
+  /// The noun phrases of two words or more that say what the place is, not where: "the big
+  /// plenary hall" (not "next to the main hall").
+  std::vector<std::vector<std::string>> headed;
 };
 
 // The other names a description gives in parentheses after the word at `open - 1`: each of
@@ -240,7 +243,7 @@ void read_aliases(const std::vector<token>& tokens, std::size_t open,
                   std::vector<std::pair<std::string, std::string>>& out,
                   const std::string& before) {
   std::size_t close = open + 1;
-  while (close < tokens.size() && close < open + 14 && tokens[close].norm != ")") ++close;
+  while (close < tokens.size() && close < open + 24 && tokens[close].norm != ")") ++close;
   if (close >= tokens.size() || tokens[close].norm != ")") return;
   std::vector<std::string> part;
   auto flush = [&] {
@@ -252,10 +255,12 @@ void read_aliases(const std::vector<token>& tokens, std::size_t open,
         !part.empty() && part.size() <= 4 && !function_word(part.front()) &&
         !numeric_key(part.front()) &&
         (part.size() > 1 || is_english_noun(singular_noun(part[0])) || !is_english_word(part[0]));
-    if (fits) {
+    // (and without the describing words it opens with: "the old hospital wing")
+    for (std::size_t from = 0; fits && from < part.size(); ++from) {
       std::string text;
-      for (const std::string& w : part) text += (text.empty() ? "" : " ") + w;
+      for (std::size_t j = from; j < part.size(); ++j) text += (j == from ? "" : " ") + part[j];
       out.emplace_back(before, std::move(text));
+      if (from + 1 == part.size() || !generic_adjective(part[from])) break;
     }
     part.clear();
   };
@@ -287,7 +292,7 @@ description_words read_description(std::string_view text) {
   };
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     if (content(k)) out.words.insert(key_of(k));
-    if (tokens[k].norm == "(" && k > 0 && content(k - 1)) {
+    if (tokens[k].norm == "(" && k > 0 && !tokens[k - 1].punct) {
       read_aliases(tokens, k, out.aliases, key_of(k - 1));
     }
     // ("Fermentation tank 1, the first fermentation vessel")
@@ -320,17 +325,32 @@ description_words read_description(std::string_view text) {
       }
     }
     if (w != "the" && w != "a" && w != "an" && w != "its" && w != "their") continue;
+    // (what is said after a word of relation is another place: "next to the main hall", "at
+    // the back of the auditorium")
+    const std::string_view before = k > 0 ? std::string_view(tokens[k - 1].norm) : "";
+    const bool related = before == "to" || before == "of" || before == "from" || before == "by" ||
+                         before == "beside" || before == "behind" || before == "near" ||
+                         before == "opposite" || before == "off" || before == "outside" ||
+                         before == "past" || before == "across" || before == "above" ||
+                         before == "below" || before == "under" || before == "between" ||
+                         before == "towards" || before == "beyond" || before == "facing";
     std::size_t end = k + 1;
     while (end < tokens.size() && !tokens[end].punct && generic_adjective(key_of(end))) ++end;
-    const std::size_t first = end;
-    // (a plural ends a noun phrase: "where the directors meet")
-    while (content(end) && (end == first || tokens[end - 1].norm == tokens[end - 1].lemma)) ++end;
-    if (end == first || end - first > 3) continue;
-    const std::string head = key_of(end - 1);
-    if (!is_english_noun(head) && is_english_word(head)) continue;
-    std::vector<std::string> phrase;
-    for (std::size_t j = first; j < end; ++j) phrase.push_back(key_of(j));
-    out.phrases.push_back(std::move(phrase));
+    // (and a second one joined to it: "the gym and sports hall")
+    for (int joined = 0; joined < 2; ++joined) {
+      const std::size_t first = end;
+      // (a plural ends a noun phrase: "where the directors meet")
+      while (content(end) && (end == first || tokens[end - 1].norm == tokens[end - 1].lemma)) ++end;
+      if (end == first || end - first > 3) break;
+      const std::string head = key_of(end - 1);
+      if (!is_english_noun(head) && is_english_word(head)) break;
+      std::vector<std::string> phrase;
+      for (std::size_t j = first; j < end; ++j) phrase.push_back(key_of(j));
+      if (!related && phrase.size() >= 2) out.headed.push_back(phrase);
+      out.phrases.push_back(std::move(phrase));
+      if (end + 1 >= tokens.size() || tokens[end].norm != "and" || !content(end + 1)) break;
+      ++end;
+    }
   }
   return out;
 }
@@ -644,10 +664,17 @@ lexicon::lexicon(const domain& d) {
           std::any_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
           std::any_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; }) &&
           !numeric_key(w);
-      if (function_word(w) || (numeric_key(w) && !long_number) || (w.size() < 3 && !code)) continue;
+      // (two letters that are no everyday word are initials, a place where one goes or in
+      // capitals: "HQ" of "hq building", "to the qm's")
+      const bool initials = w.size() == 2 && lower_word(w) && !common_two_letter_word(w);
+      if (function_word(w) || (numeric_key(w) && !long_number) ||
+          (w.size() < 3 && !code && !initials)) {
+        continue;
+      }
       phrase_pattern p;
       p.body.push_back(slot_words{w});
       add(pi, p, w, true);
+      entries.back().located = initials;
       const bool ends_one =
           std::any_of(plain_phrases[pi].begin(), plain_phrases[pi].end(), [&](const auto& phrase) {
             return std::find(phrase.back().begin(), phrase.back().end(), w) != phrase.back().end();
@@ -759,6 +786,15 @@ lexicon::lexicon(const domain& d) {
         // list too: "first tank two, then …")
         const std::string ordinal = ordinal_form({phrase[phrase.size() - 2], phrase.back()});
         if (!ordinal.empty()) spoken.claim(pi, std::string(after_article) + ordinal);
+      }
+      // (the number before the head noun, as in "2 Block", "number 3 warehouse")
+      if (numbered && lower_word(phrase[phrase.size() - 2].back()) &&
+          !function_word(phrase[phrase.size() - 2].front())) {
+        const std::string& number = phrase.back().front();
+        if (!number.empty() && number.back() >= '0' && number.back() <= '9') {
+          spoken.claim(pi, number + " " + phrase[phrase.size() - 2].back());
+          spoken.claim(pi, "number " + number + " " + phrase[phrase.size() - 2].back());
+        }
       }
       // (a word written as one that is a letter and a noun, said apart: "x ray room", "x ray"
       // for "xray room" — "x-ray" is two tokens)
@@ -1065,6 +1101,47 @@ lexicon::lexicon(const domain& d) {
         const std::string& noun = phrase.back();
         if (plain_words[pi].contains(noun) || !own_word(noun, pi) || names_a_being(noun)) continue;
         for (const std::string& m : modifiers) described.claim(pi, m + " " + noun);
+      }
+    }
+    // (a phrase whose words before its head noun are its own, and whose head is no other
+    // place's name: "the big plenary hall", "the gym and sports hall" beside an exhibition
+    // hall; and the name's modifier with that head: "main hall" for the main auditorium)
+    auto someones_name = [&](const std::vector<std::string>& phrase, std::uint32_t pi) {
+      for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
+        if (qi == pi) continue;
+        for (const auto& name : plain_phrases[qi]) {
+          if (name.size() > phrase.size()) continue;
+          for (std::size_t at = 0; at + name.size() <= phrase.size(); ++at) {
+            bool all = true;
+            for (std::size_t j = 0; j < name.size() && all; ++j)
+              all = name[j].front() == phrase[at + j];
+            if (all) return true;
+          }
+        }
+      }
+      return false;
+    };
+    for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
+      for (const auto& phrase : said[pi].headed) {
+        const std::string& head = phrase.back();
+        if (plain_words[pi].contains(head) || !is_english_noun(head) || names_a_being(head) ||
+            someones_name(phrase, pi) ||
+            !std::all_of(phrase.begin(), phrase.end() - 1, [&](const std::string& w) {
+              return own_word(w, pi) && !plain_words[pi].contains(w);
+            })) {
+          continue;
+        }
+        std::string text;
+        for (const std::string& w : phrase) text += (text.empty() ? "" : " ") + w;
+        described.claim(pi, text);
+        for (const auto& name : plain_phrases[pi]) {
+          const std::string& modifier = name[0].front();
+          if (name.size() == 2 && !numeric_key(name.back().front()) &&
+              (!function_word(modifier) || generic_adjective(modifier)) &&
+              !others_use(modifier, pi)) {
+            described.claim(pi, modifier + " " + head);
+          }
+        }
       }
     }
     // (the other names it gives in parentheses after the name: "The parade ring (the paddock)")

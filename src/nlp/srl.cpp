@@ -184,6 +184,10 @@ void drop_present_place(const detail::reader& r, labelling& out) {
 // "Robot, this is Dave at gate 2.": where a call comes from is no goal.
 void drop_callers(const detail::reader& r, labelling& out) {
   std::vector<std::size_t> dropped;
+  struct move {
+    std::size_t first, to, clause;  // the call sign's first token, where it is asked for
+  };
+  std::vector<move> moved;
   for (const role_label& l : out.roles) {
     std::size_t start = l.first;
     if (r.is(start - 1, "the")) --start;
@@ -226,14 +230,54 @@ void drop_callers(const detail::reader& r, labelling& out) {
     // (but a call that asks the robot over, "I need a hand in here", "come to us", names
     // its goal)
     bool asked_over = false;
+    std::size_t at = 0;
     for (std::size_t k = l.last + 2; k < r.size() && !asked_over; ++k) {
       asked_over =
           r.is(k, "us") || (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") ||
                                                 r.verb(k - 1).kind == detail::verb_kind::motion));
+      at = k;
     }
-    if (!asked_over) dropped.push_back(l.first);
+    if (!asked_over) {
+      dropped.push_back(l.first);
+      continue;
+    }
+    // (the robot goes there when the call says so: "Fetch the cloths from the tack room, then
+    // come back to us" is the tack room first)
+    // ("bring us the tyre from the stores": to us after the stores)
+    const std::size_t clause = detail::clause_of(out.clauses, at);
+    for (const role_label& o : out.roles) {
+      if (o.role == role::source && o.clause == clause && o.first > at && r.is(at, "us")) {
+        at = o.last;
+        break;
+      }
+    }
+    const bool after_others =
+        std::any_of(out.roles.begin(), out.roles.end(),
+                    [&](const role_label& o) { return o.first > l.last && o.last <= at; });
+    if (after_others) moved.push_back({l.first, at, clause});
   }
   drop_roles_at(out, dropped);
+  for (const auto& [first, at, clause] : moved) {
+    const auto it = std::find_if(out.roles.begin(), out.roles.end(),
+                                 [&](const role_label& o) { return o.first == first; });
+    if (it == out.roles.end()) continue;
+    role_label l = *it;
+    out.roles.erase(it);
+    l.first = at;
+    l.last = at + 1;
+    l.role = role::destination;
+    l.clause = clause;
+    l.coordinated = l.disjoined = false;
+    l.predicate = -1;
+    for (std::size_t p = 0; p < out.predicates.size(); ++p) {
+      if (out.predicates[p].clause == l.clause && out.predicates[p].token < at) {
+        l.predicate = static_cast<int>(p);
+      }
+    }
+    const auto to = std::find_if(out.roles.begin(), out.roles.end(),
+                                 [&](const role_label& o) { return o.first > at; });
+    out.roles.insert(to, std::move(l));
+  }
 }
 
 // "Security rule: …", "Kitchen notice: …": a place named in a heading is no goal.

@@ -104,9 +104,10 @@ name = "landmark_1"
   // the distinctive words, and the names run together; "rr" are red room's initials (and
   // "br", though WordNet lists it, only where one goes: two letters WordNet lists are mostly
   // abbreviations); the numbered name with an ordinal, alone after an article, as letter and
-  // number, and by the parts of its compound ("land mark 1", "lm1")
+  // number, and by the parts of its compound ("land mark 1", "lm1"), and with its number
+  // first ("1 landmark", "number 1 landmark")
   for (const char* w : {"red", "blue", "landmark", "redroom", "blueroom", "rr", "1st landmark",
-                        "l1", "lm1", "land mark 1"}) {
+                        "l1", "lm1", "land mark 1", "1 landmark", "number 1 landmark"}) {
     EXPECT_TRUE(derived.contains(w)) << w;
   }
   for (const auto& e : lex.entries) {
@@ -119,7 +120,7 @@ name = "landmark_1"
   // function words)
   EXPECT_TRUE(derived.contains("lan 1"));
   EXPECT_FALSE(derived.contains("land 1"));
-  EXPECT_LE(derived.size(), 15U);
+  EXPECT_LE(derived.size(), 17U);
   const auto* room = lex.find("room");
   ASSERT_NE(room, nullptr);
   EXPECT_EQ(lex.users[*room].size(), 2U);

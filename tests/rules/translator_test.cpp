@@ -675,6 +675,21 @@ description = "The cafe by the lake."
 name = "nursery_bed_1"
 [[proposition]]
 name = "nursery_bed_2"
+[[proposition]]
+name = "hq_building"
+description = "The headquarters (HQ) building."
+[[proposition]]
+name = "hangar_1"
+[[proposition]]
+name = "hangar_2"
+[[proposition]]
+name = "main_auditorium"
+description = "The main auditorium, the big lecture hall."
+[[proposition]]
+name = "dining_hall"
+[[proposition]]
+name = "segregation_unit"
+description = "The segregation unit (the seg, the block, the CSU or the old care unit)."
 )toml";
 
 const expectation glasshouse_cases[] = {
@@ -720,6 +735,24 @@ const expectation glasshouse_cases[] = {
     // a three-word numbered name by its ordinal and head noun, after an article
     {"", "water the second bed, then the first bed", "F (nursery_bed_2 & F nursery_bed_1)"},
     {"", "go to the tool shed and hold your position there", "F G tool_shed"},
+    // a name's word of two letters, where one goes or in capitals; the number before the
+    // head noun
+    {"", "keep out of hq and go to the tool shed", "F tool_shed & G !hq_building"},
+    {"", "HQ first, then the tool shed", "F (hq_building & F tool_shed)"},
+    {"", "take the kit to 2 Hangar, then number 1 hangar", "F (hangar_2 & F hangar_1)"},
+    // what a description says the place is, with a head noun another name has
+    {"", "go to the lecture hall, then the dining hall", "F (main_auditorium & F dining_hall)"},
+    {"", "stay in the main hall", "G main_auditorium"},
+    // a longer list in parentheses; without its describing word
+    {"", "the seg is off limits, go to the tool shed", "F tool_shed & G !segregation_unit"},
+    {"", "go to the care unit", "F segregation_unit"},
+    {"", "never enter the CSU", "G !segregation_unit"},
+    // a call that asks the robot over names its goal where it asks
+    {"",
+     "Robot, this is Sam in the tool shed. Fetch a hose from the gift shop, then come back to us.",
+     "F (gift_shop & F tool_shed)"},
+    {"", "Robot, tool shed here. Bring us the trowels from the gift shop, then go on to the cafe.",
+     "F (gift_shop & F (tool_shed & F cafe))"},
     // a staying word right after a noun tells where a thing is
     {"", "there are crates waiting at the loading bay. go and collect them", "F loading_bay"},
     {"", "the seedlings sitting at the tool shed need water, go there", "F tool_shed"},
