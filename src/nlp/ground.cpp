@@ -84,6 +84,8 @@ candidates token_candidates(const lexicon& lex, const token& t, std::string& key
       if (k + 1 < w.size() && w[k + 1] != w[k]) {
         std::string swapped = w;
         std::swap(swapped[k], swapped[k + 1]);
+        // (by its key: "tyer" is "tyre", whose key is "tire")
+        swapped = detail::match_key(lemmatize(swapped));
         if (const auto* id = lex.find(swapped); id != nullptr && !detail::function_word(swapped)) {
           c.near.emplace_back(*id, 0.85);
           return c;

@@ -291,7 +291,14 @@ description_words read_description(std::string_view text) {
     return key.size() >= 2 && !function_word(key) && !numeric_key(key);
   };
   for (std::size_t k = 0; k < tokens.size(); ++k) {
-    if (content(k)) out.words.insert(key_of(k));
+    if (content(k)) {
+      out.words.insert(key_of(k));
+      // (and as written, where a name has it so: "media" of "media centre", not "medium")
+      if (const std::string written = match_key(tokens[k].norm);
+          written != key_of(k) && !function_word(written)) {
+        out.words.insert(written);
+      }
+    }
     if (tokens[k].norm == "(" && k > 0 && !tokens[k - 1].punct) {
       read_aliases(tokens, k, out.aliases, key_of(k - 1));
     }
@@ -1148,6 +1155,18 @@ lexicon::lexicon(const domain& d) {
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
       for (const auto& [before, alias] : said[pi].aliases) {
         if (plain_words[pi].contains(before)) described.claim(pi, alias);
+        // (after the head noun of a numbered family, with the member's number: "the three
+        // numbered team garages (pit boxes)" makes "box 2" of garage 2)
+        for (const auto& name : plain_phrases[pi]) {
+          if (name.size() < 2 || !numeric_key(name.back().front()) ||
+              name[name.size() - 2].front() != before) {
+            continue;
+          }
+          const std::string& number = name.back().front();
+          described.claim(pi, alias + " " + number);
+          if (const std::size_t space = alias.rfind(' '); space != std::string::npos)
+            described.claim(pi, alias.substr(space + 1) + " " + number);
+        }
       }
     }
     // (a numbered place said with its number: "fermentation vessel 1", "fv1", "fv 1")

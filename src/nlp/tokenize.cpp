@@ -71,6 +71,26 @@ std::string lower(std::string_view text) {
       ++i;
     }
   }
+  // The accented Latin-1 letters read as their plain letters: "café" is "cafe", "naïve" is
+  // "naive" (names in formulas are plain ASCII).
+  // (U+00E0 to U+00FF; æ, ð, ÷ and þ stay as they are)
+  static constexpr std::string_view plain = "aaaaaaaceeeeiiiidnooooo-ouuuuyty";
+  std::string folded;
+  folded.reserve(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const auto c = static_cast<unsigned char>(out[i]);
+    if (c == 0xC3 && i + 1 < out.size()) {
+      const auto next = static_cast<unsigned char>(out[i + 1]);
+      if (next >= 0xA0 && next <= 0xBF && next != 0xB7 && next != 0xA6 && next != 0xBE &&
+          next != 0xB0) {
+        folded += plain[next - 0xA0];
+        ++i;
+        continue;
+      }
+    }
+    folded += out[i];
+  }
+  out = std::move(folded);
   for (std::size_t i = 0; i + 2 < out.size(); ++i) {  // curly apostrophes read as '
     if (out.compare(i, 3, "\u2019") == 0 || out.compare(i, 3, "\u2018") == 0) out.replace(i, 3, "'");
   }

@@ -34,27 +34,24 @@ TEST_P(tokenize_norms, table) { EXPECT_EQ(norms(GetParam().text), GetParam().nor
 
 INSTANTIATE_TEST_SUITE_P(
     cases, tokenize_norms,
-    ::testing::Values(norm_case{"Go to the Blue Room.", "go to the blue room ."},
-                      norm_case{"do n't enter", "do not enter"},
-                      norm_case{"don't enter", "do not enter"},
-                      norm_case{"don t enter", "do not enter"},
-                      norm_case{"dont enter", "do not enter"},
-                      norm_case{"it isn't blue", "it is not blue"},
-                      norm_case{"blocks that aren t red", "blocks that are not red"},
-                      norm_case{"you can't stay", "you can not stay"},
-                      norm_case{"won't go", "will not go"},
-                      norm_case{"landmark one , then two", "landmark 1 , then 2"},
-                      norm_case{"room/landmark three", "room / landmark 3"},
-                      norm_case{"non-blue blocks", "non blue blocks"},
-                      norm_case{"go -- now!!", "go -- now !!"},
-                      norm_case{"wait...then go", "wait ... then go"},
-                      norm_case{"Joe's Diner", "joe's diner"},
-                      norm_case{"\u2018quoted\u2019 words", "quoted words"},
-                      norm_case{"Joe\u2019s diner", "joe's diner"},
-                      norm_case{"go \u201Cthere\u201D \u2014 fast", "go \u201C there \u201D \u2014 fast"},
-                      norm_case{"\u00C9COLE caf\u00E9", "\u00E9cole caf\u00E9"},
-                      norm_case{"the 1st and 3rd floor", "the 1st and 3rd floor"},
-                      norm_case{"  \t\n ", ""}, norm_case{"", ""}));
+    ::testing::Values(
+        norm_case{"Go to the Blue Room.", "go to the blue room ."},
+        norm_case{"do n't enter", "do not enter"}, norm_case{"don't enter", "do not enter"},
+        norm_case{"don t enter", "do not enter"}, norm_case{"dont enter", "do not enter"},
+        norm_case{"it isn't blue", "it is not blue"},
+        norm_case{"blocks that aren t red", "blocks that are not red"},
+        norm_case{"you can't stay", "you can not stay"}, norm_case{"won't go", "will not go"},
+        norm_case{"landmark one , then two", "landmark 1 , then 2"},
+        norm_case{"room/landmark three", "room / landmark 3"},
+        norm_case{"non-blue blocks", "non blue blocks"}, norm_case{"go -- now!!", "go -- now !!"},
+        norm_case{"wait...then go", "wait ... then go"}, norm_case{"Joe's Diner", "joe's diner"},
+        norm_case{"\u2018quoted\u2019 words", "quoted words"},
+        norm_case{"Joe\u2019s diner", "joe's diner"},
+        norm_case{"go \u201Cthere\u201D \u2014 fast", "go \u201C there \u201D \u2014 fast"},
+        norm_case{"\u00C9COLE caf\u00E9", "ecole cafe"},
+        norm_case{"na\u00EFve \u00F8ra \u00E6on", "naive ora \u00E6on"},
+        norm_case{"the 1st and 3rd floor", "the 1st and 3rd floor"}, norm_case{"  \t\n ", ""},
+        norm_case{"", ""}));
 
 TEST(tokenize, offsets_point_into_the_input) {
   const std::string text = "Don't  enter the RED room, ok?";

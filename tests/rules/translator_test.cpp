@@ -690,6 +690,17 @@ name = "dining_hall"
 [[proposition]]
 name = "segregation_unit"
 description = "The segregation unit (the seg, the block, the CSU or the old care unit)."
+[[proposition]]
+name = "garage_1"
+description = "Garage 1, the first of the two team garages (pit boxes)."
+[[proposition]]
+name = "garage_2"
+description = "Garage 2, the second of the two team garages (pit boxes)."
+[[proposition]]
+name = "media_centre"
+description = "The media centre, the press room."
+[[proposition]]
+name = "tyre_bay"
 )toml";
 
 const expectation glasshouse_cases[] = {
@@ -747,6 +758,12 @@ const expectation glasshouse_cases[] = {
     {"", "the seg is off limits, go to the tool shed", "F tool_shed & G !segregation_unit"},
     {"", "go to the care unit", "F segregation_unit"},
     {"", "never enter the CSU", "G !segregation_unit"},
+    // accents and British spellings; a misspelt word by its key
+    {"", "go to the café, then the tire bay", "F (cafe & F tyre_bay)"},
+    {"", "check the tyer bay", "F tyre_bay"},
+    // the family's other name in parentheses with a member's number; a description's word as
+    // written ("media", not "medium")
+    {"", "drop the radio at box 2, then the press room", "F (garage_2 & F media_centre)"},
     // a call that asks the robot over names its goal where it asks
     {"",
      "Robot, this is Sam in the tool shed. Fetch a hose from the gift shop, then come back to us.",
