@@ -119,6 +119,27 @@ void resolve_pronouns(grounding& g) {
         is_staying_word(g.tokens[i - 2].norm)) {
       return true;
     }
+    // "Whenever you visit it", "each time it is visited": the place named before, in a
+    // condition
+    if (w == "it") {
+      bool condition = false;
+      for (std::size_t k = i; k-- > 0 && k + 5 > i && !condition;) {
+        const std::string_view c = g.tokens[k].norm;
+        condition = c == "whenever" || c == "when" || c == "once" || c == "if" ||
+                    (c == "time" && k > 0 &&
+                     (g.tokens[k - 1].norm == "each" || g.tokens[k - 1].norm == "every"));
+      }
+      const std::string_view next =
+          i + 1 < g.tokens.size() ? std::string_view(g.tokens[i + 1].norm) : "";
+      const bool passive = (next == "is" || next == "has" || next == "gets") &&
+                           i + 2 < g.tokens.size() &&
+                           detail::lookup_verb(g.tokens[i + 2]).kind == detail::verb_kind::motion;
+      if (condition &&
+          (passive || (detail::lookup_verb(g.tokens[i - 1]).kind == detail::verb_kind::motion &&
+                       !negated_before(i)))) {
+        return true;
+      }
+    }
     // "hold position there", "hold your position here"
     if ((w == "there" || w == "here") && i >= 2 && (prev == "position" || prev == "station")) {
       const std::string_view before = g.tokens[i - 2].norm;
@@ -169,9 +190,23 @@ void resolve_pronouns(grounding& g) {
       while (k > 0 && (g.tokens[k - 1].norm == "the" || g.tokens[k - 1].norm == "a")) --k;
       return k >= back ? std::string_view(g.tokens[k - back].norm) : std::string_view();
     };
+    // (or kept clear of on the way: "go to B without passing over X, then stay there", "but
+    // don't pass X on the way and then stay there")
+    const auto kept_clear = [&](const mention& x) {
+      for (std::size_t k = x.first; k-- > 0 && k + 5 > x.first;) {
+        const std::string_view w = g.tokens[k].norm;
+        if (sentence_mark(w) || w == ",") return false;
+        if (w == "without") return true;
+        if (k > 0 && detail::lookup_verb(g.tokens[k]).kind == detail::verb_kind::traverse &&
+            (detail::is_negator(g.tokens[k - 1].norm) || g.tokens[k - 1].norm == "t")) {
+          return true;
+        }
+      }
+      return false;
+    };
     const auto passed = [&](const mention& x) {
       return detail::is_path_preposition(word_before(x, 1)) ||
-             (word_before(x, 1) == "of" && word_before(x, 2) == "way");
+             (word_before(x, 1) == "of" && word_before(x, 2) == "way") || kept_clear(x);
     };
     const std::string_view pronoun = g.tokens[i].norm;
     if ((pronoun == "there" || pronoun == "put" || pronoun == "here") && passed(*last)) {

@@ -568,6 +568,14 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
       }
       continue;
     }
+    // "Go to A, then B. Don't enter X until you've been to C": the end of an avoidance after
+    // the goals, with nothing to do after it, is no goal of the sequence (the avoidance
+    // reaches it itself, in any order with A and B).
+    const bool trailing_bound =
+        bound_goal && !goals.empty() && goals.back().clause + 1 < ci &&
+        std::none_of(l.roles.begin(), l.roles.end(), [&](const nlp::role_label& o) {
+          return o.clause > ci && o.role != role::avoid;
+        });
     for (const nlp::role_label* r : in_clause) {
       switch (r->role) {
         case role::avoid:
@@ -846,6 +854,18 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
                           std::to_string(max_subgoals),
                       "rules"};
     return p;
+  }
+
+  // The end of an avoidance named after the goals of other clauses ("Go to A, then B. Don't
+  // enter X until you've been to C") is reached by the avoidance itself, in any order with
+  // them: ! X U c stands apart, and C is no step of the sequence.
+  while (goals.size() > 1 && goals.back().bound && goals.back().with_previous &&
+         !goals.back().persist && !goals.back().repeated &&
+         goals[goals.size() - 2].clause + 1 < goals.back().clause &&
+         std::none_of(avoids.begin(), avoids.end(), [&](const constraint& a) {
+           return a.target >= 0 && static_cast<std::size_t>(a.target) + 1 >= goals.size();
+         })) {
+    goals.pop_back();
   }
 
   // Step 4: compose, from the last goal back to the first. Goals in any order with each other

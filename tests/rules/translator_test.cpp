@@ -764,6 +764,21 @@ const expectation glasshouse_cases[] = {
     // the family's other name in parentheses with a member's number; a description's word as
     // written ("media", not "medium")
     {"", "drop the radio at box 2, then the press room", "F (garage_2 & F media_centre)"},
+    // "there" after a goal reached without passing a place is the goal
+    {"", "go to the cafe without passing over the tool shed on the way, then stay there",
+     "(!tool_shed U cafe) & F G cafe"},
+    {"", "go to the cafe but dont pass the tool shed on the way and then stay there",
+     "(!tool_shed U cafe) & F G cafe"},
+    // "it" in a condition is the place named before
+    {"", "Take the hoses to the tool shed. Whenever you visit it, go to the cafe afterwards.",
+     "F tool_shed & G (tool_shed -> F cafe)"},
+    {"", "The cafe must be visited. Each time it is visited, go to the gift shop afterwards.",
+     "F cafe & G (cafe -> F gift_shop)"},
+    // the end of an avoidance named after the goals is no step of their sequence
+    {"",
+     "Go to the cafe and then the gift shop. Don't enter the tool shed until you've been to "
+     "the dining hall.",
+     "F (cafe & F gift_shop) & (!tool_shed U dining_hall)"},
     // a call that asks the robot over names its goal where it asks
     {"",
      "Robot, this is Sam in the tool shed. Fetch a hose from the gift shop, then come back to us.",
