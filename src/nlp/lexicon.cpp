@@ -332,6 +332,11 @@ description_words read_description(std::string_view text) {
       }
     }
     if (w != "the" && w != "a" && w != "an" && w != "its" && w != "their") continue;
+    // (a word and a number after an article: "the Year 1 class")
+    if (content(k + 1) && k + 2 < tokens.size() && !tokens[k + 2].punct &&
+        numeric_key(key_of(k + 2)) && leading_digits(key_of(k + 2)) == key_of(k + 2)) {
+      out.numbered.emplace_back(std::vector<std::string>{key_of(k + 1)}, key_of(k + 2));
+    }
     // (what is said after a word of relation is another place: "next to the main hall", "at
     // the back of the auditorium")
     const std::string_view before = k > 0 ? std::string_view(tokens[k - 1].norm) : "";
@@ -527,6 +532,7 @@ lexicon::lexicon(const domain& d) {
   // (the words of the names themselves, not the phrases listed, and their head nouns)
   std::vector<std::set<std::string>> name_words(d.propositions.size());
   std::vector<std::set<std::string>> name_heads(d.propositions.size());
+  std::vector<std::vector<std::vector<slot_words>>> name_phrases(d.propositions.size());
   std::vector<std::vector<std::vector<slot_words>>> plain_phrases(d.propositions.size());
   std::vector<std::unordered_map<std::string, std::string>> written_as(d.propositions.size());
   auto add = [&](std::uint32_t prop, const phrase_pattern& p, std::string phrase, bool derived) {
@@ -577,6 +583,7 @@ lexicon::lexicon(const domain& d) {
         }
         if (t < names) {
           for (const auto& k : compiled->body.back()) name_heads[pi].insert(k);
+          name_phrases[pi].push_back(compiled->body);
         }
         // (and the plurals as written, by their keys: "toilets" of "portable toilets"; not
         // "cooking" of "cooking area", which is as often a verb)
@@ -660,9 +667,44 @@ lexicon::lexicon(const domain& d) {
                          read_description(d.propositions[q].description).words.contains(w));
     });
   };
+  // (and so does the head noun of the one name whose other words are only the setting's:
+  // "the office" is the school office in a primary school, beside the head teacher's office)
+  std::set<std::string> setting;  // the domain's name, and where it is ("in a primary school")
+  for (const std::string& w : word_keys(d.name)) setting.insert(w);
+  {
+    const std::vector<token> tokens = tokenize(d.description);
+    for (std::size_t k = 0; k + 2 < tokens.size(); ++k) {
+      const std::string_view w = tokens[k].norm, article = tokens[k + 1].norm;
+      if ((w != "in" && w != "at" && w != "on") ||
+          (article != "a" && article != "an" && article != "the")) {
+        continue;
+      }
+      std::size_t end = k + 2;
+      while (end < tokens.size() && end < k + 5 && !tokens[end].punct &&
+             !function_word(match_key(tokens[end].lemma))) {
+        ++end;
+      }
+      if (end > k + 2) setting.insert(match_key(tokens[end - 1].lemma));
+    }
+  }
+  auto named_in_setting = [&](const std::string& w, std::uint32_t pi) {
+    return std::any_of(name_phrases[pi].begin(), name_phrases[pi].end(), [&](const auto& body) {
+      return body.size() >= 2 &&
+             std::find(body.back().begin(), body.back().end(), w) != body.back().end() &&
+             std::all_of(body.begin(), body.end() - 1,
+                         [&](const slot_words& slot) { return setting.contains(slot.front()); });
+    });
+  };
+  auto setting_head = [&](const std::string& w, std::uint32_t pi) {
+    if (!named_in_setting(w, pi)) return false;
+    const std::vector<std::uint32_t>& users = word_users[w];
+    return std::none_of(users.begin(), users.end(),
+                        [&](std::uint32_t q) { return q != pi && named_in_setting(w, q); });
+  };
   for (std::uint32_t pi = 0; pi < plain_words.size(); ++pi) {
     for (const auto& w : plain_words[pi]) {
-      if ((word_users[w].size() != 1 && !sole_name_head(w, pi)) || single_words[pi].contains(w))
+      if ((word_users[w].size() != 1 && !sole_name_head(w, pi) && !setting_head(w, pi)) ||
+          single_words[pi].contains(w))
         continue;
       // (a room number of three digits or more does: "bring it to 310")
       const bool long_number = numeric_key(w) && w.size() >= 3 && w.back() >= '0' && w.back() <= '9';
@@ -793,6 +835,12 @@ lexicon::lexicon(const domain& d) {
         // list too: "first tank two, then …")
         const std::string ordinal = ordinal_form({phrase[phrase.size() - 2], phrase.back()});
         if (!ordinal.empty()) spoken.claim(pi, std::string(after_article) + ordinal);
+      }
+      // (a place named for a person's office or room, by the possessive: "the head's office"
+      // for the head teacher office)
+      if (phrase.size() == 3 && lower_word(phrase[0].back()) && names_a_being(phrase[1].front()) &&
+          !function_word(phrase[2].front())) {
+        spoken.claim(pi, phrase[0].back() + "'s " + phrase[2].back());
       }
       // (the number before the head noun, as in "2 Block", "number 3 warehouse")
       if (numbered && lower_word(phrase[phrase.size() - 2].back()) &&

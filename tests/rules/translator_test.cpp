@@ -614,6 +614,13 @@ name = "gardens"
 syntax = "infix"
 description = "A watering robot in a botanical garden."
 [[proposition]]
+name = "garden_office"
+[[proposition]]
+name = "head_gardener_office"
+[[proposition]]
+name = "bed_3"
+description = "Bed 3, the Year 3 bed."
+[[proposition]]
 name = "glasshouse_1"
 description = "Glasshouse 1, the tropical glasshouse with the palms."
 [[proposition]]
@@ -764,6 +771,12 @@ const expectation glasshouse_cases[] = {
     // the family's other name in parentheses with a member's number; a description's word as
     // written ("media", not "medium")
     {"", "drop the radio at box 2, then the press room", "F (garage_2 & F media_centre)"},
+    // the name whose other words are the setting's, by its head noun; an office by its
+    // holder's possessive; a word and number a description says the place with
+    {"", "go to the office, then the head gardener's office",
+     "F (garden_office & F head_gardener_office)"},
+    {"", "take it to the head's office", "F head_gardener_office"},
+    {"", "water Year 3, then the office", "F (bed_3 & F garden_office)"},
     // "there" after a goal reached without passing a place is the goal
     {"", "go to the cafe without passing over the tool shed on the way, then stay there",
      "(!tool_shed U cafe) & F G cafe"},
