@@ -335,11 +335,36 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
       return false;
     }
   }
+  // (and so is a bare plural right after it: "drop books at study room 2")
+  if (e.lone_word == detail::entry::lone::modifier && i >= 1 && written != t.lemma &&
+      written.ends_with('s') &&
+      (next.empty() || tokens[i + 1].punct ||
+       detail::function_word(detail::match_key(tokens[i + 1].lemma)) ||
+       !detail::is_english_noun(tokens[i + 1].lemma))) {
+    const detail::verb_kind k = detail::lookup_verb(tokens[i - 1]).kind;
+    if (k == detail::verb_kind::take || k == detail::verb_kind::carry ||
+        k == detail::verb_kind::put) {
+      return false;
+    }
+  }
   // A lone word before a number names that number's place, not its own ("class 2" where
   // "class 1" is a phrase of the first classroom).
   if (e.lone_word != detail::entry::lone::none && !next.empty() && next[0] >= '0' &&
       next[0] <= '9') {
     return false;
+  }
+  // ("stay there for good" beside a goods yard)
+  if (written == "good" && i > 0 && tokens[i - 1].norm == "for") return false;
+  // (a word said only as written: "go to returns", not "return to X"; in -ing, not as a verb:
+  // "go to sorting", not "a helicopter is landing" or "without crossing X")
+  if (e.written_only) {
+    if (bare(written) != bare(e.written)) return false;
+    if (!written.ends_with("ing") || i == 0) return true;
+    const std::string_view b = tokens[i - 1].norm;
+    return !(b == "is" || b == "are" || b == "was" || b == "were" || b == "be" || b == "been" ||
+             b == "being" || b == "am" || b == "keep" || b == "keeps" || b == "start" ||
+             b == "stop" || b == "without" || b == "while" || b == "when" || b == "by" ||
+             b == "not" || b == "t" || b == "never" || b == "avoid");
   }
   // (a name's word in -ing said in another form is the verb: "we'll load you up" beside a
   // loading bay)

@@ -716,7 +716,12 @@ lexicon::lexicon(const domain& d) {
       // (two letters that are no everyday word are initials, a place where one goes or in
       // capitals: "HQ" of "hq building", "to the qm's")
       const bool initials = w.size() == 2 && lower_word(w) && !common_two_letter_word(w);
-      if (function_word(w) || (numeric_key(w) && !long_number) ||
+      // (a word whose lemma is a function word but not as the name writes it is that word as
+      // written: "returns" of "returns room", "sorting" of "sorting room")
+      const auto as_written = written_as[pi].find(w);
+      const bool written_only = function_word(w) && as_written != written_as[pi].end() &&
+                                !function_word(as_written->second) && is_english_noun(w);
+      if ((function_word(w) && !written_only) || (numeric_key(w) && !long_number) ||
           (w.size() < 3 && !code && !initials)) {
         continue;
       }
@@ -724,6 +729,7 @@ lexicon::lexicon(const domain& d) {
       p.body.push_back(slot_words{w});
       add(pi, p, w, true);
       entries.back().located = initials;
+      entries.back().written_only = written_only;
       const bool ends_one =
           std::any_of(plain_phrases[pi].begin(), plain_phrases[pi].end(), [&](const auto& phrase) {
             return std::find(phrase.back().begin(), phrase.back().end(), w) != phrase.back().end();

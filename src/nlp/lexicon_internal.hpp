@@ -72,6 +72,8 @@ struct entry {
   /// ("host" of "host stand").
   enum class lone { none, head, modifier } lone_word = lone::none;
   std::string written;  ///< a lone word as its name writes it, when that is inflected ("toilets")
+  /// Said only as written: "returns" of a returns room, whose lemma "return" is a verb.
+  bool written_only = false;
 };
 
 /// A domain's phrases, compiled for matching. Immutable after construction.

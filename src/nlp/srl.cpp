@@ -232,9 +232,10 @@ void drop_callers(const detail::reader& r, labelling& out) {
     bool asked_over = false;
     std::size_t at = 0;
     for (std::size_t k = l.last + 2; k < r.size() && !asked_over; ++k) {
-      asked_over =
-          r.is(k, "us") || (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") ||
-                                                r.verb(k - 1).kind == detail::verb_kind::motion));
+      asked_over = r.is(k, "us") ||
+                   (r.is(k, "here") &&
+                    (r.is(k - 1, "in") || r.is(k - 1, "over") || r.is(k - 1, "back") ||
+                     r.is(k - 1, "you") || r.verb(k - 1).kind == detail::verb_kind::motion));
       at = k;
     }
     if (!asked_over) {

@@ -621,6 +621,14 @@ name = "head_gardener_office"
 name = "bed_3"
 description = "Bed 3, the Year 3 bed."
 [[proposition]]
+name = "returns_room"
+[[proposition]]
+name = "sorting_office"
+[[proposition]]
+name = "rare_books_room"
+[[proposition]]
+name = "landing_pad"
+[[proposition]]
 name = "glasshouse_1"
 description = "Glasshouse 1, the tropical glasshouse with the palms."
 [[proposition]]
@@ -777,6 +785,12 @@ const expectation glasshouse_cases[] = {
      "F (garden_office & F head_gardener_office)"},
     {"", "take it to the head's office", "F head_gardener_office"},
     {"", "water Year 3, then the office", "F (bed_3 & F garden_office)"},
+    // a name's word whose lemma is a verb, as written ("returns", "sorting"), not the verb
+    {"", "go to returns, then sorting", "F (returns_room & F sorting_office)"},
+    {"", "return to the tool shed and stay there for good", "F G tool_shed"},
+    {"", "go to the cafe, a helicopter is landing", "F cafe"},
+    // a bare plural right after a carrying verb is a thing
+    {"", "drop books at the tool shed", "F tool_shed"},
     // "there" after a goal reached without passing a place is the goal
     {"", "go to the cafe without passing over the tool shed on the way, then stay there",
      "(!tool_shed U cafe) & F G cafe"},
