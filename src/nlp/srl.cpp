@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cottl/base/text.hpp"
+#include "english.hpp"
 #include "lexicon_internal.hpp"
 #include "srl_internal.hpp"
 
@@ -206,36 +207,45 @@ void drop_callers(const detail::reader& r, labelling& out) {
     const bool to_whom = after == "to" && addressee(r.word(l.last + 1)) &&
                          (start == 0 || detail::sentence_mark(r.word(start - 1)));
     // ("this is Dave at gate 2", "it's Tom in the nursery": a name, then where it is)
+    // (or a person by what they do: "this is the fitter on road 1")
     const auto named = [&](std::size_t k) {
       const std::string& text = out.ground.tokens[k].text;
-      return !text.empty() && text[0] >= 'A' && text[0] <= 'Z' && r.mention(k) < 0;
+      return r.mention(k) < 0 &&
+             ((!text.empty() && text[0] >= 'A' && text[0] <= 'Z') ||
+              (k > 0 && r.is(k - 1, "the") && detail::names_a_being(out.ground.tokens[k].lemma)));
     };
     // (or right after the call: "Robot, Marek in the pits.")
+    const std::size_t said = start >= 3 && r.is(start - 3, "the") ? start - 4 : start - 3;
     const bool from_whom =
-        start >= 3 &&
+        start >= 3 && said < start &&
         (r.is(start - 1, "at") || r.is(start - 1, "in") || r.is(start - 1, "on") ||
          r.is(start - 1, "from")) &&
         named(start - 2) &&
-        (r.is(start - 3, "it's") ||
-         (start >= 4 && r.is(start - 3, "is") &&
-          (r.is(start - 4, "this") || r.is(start - 4, "it"))) ||
-         (start >= 4 && r.is(start - 3, ",") && addressee(r.word(start - 4)) && ends));
+        (r.is(said, "it's") ||
+         (said >= 1 && r.is(said, "is") && (r.is(said - 1, "this") || r.is(said - 1, "it"))) ||
+         (said >= 1 && r.is(said, ",") && addressee(r.word(said - 1)) && ends));
     // ("bar manager here", "Robot, goods in staff here": a place and who speaks from it)
     const bool whose_here = r.is(l.last + 1, "here") && r.mention(l.last) < 0 &&
                             r.verb(l.last).kind == detail::verb_kind::none &&
                             !out.ground.tokens[l.last].punct &&
                             (l.last + 2 >= r.size() || detail::sentence_mark(r.word(l.last + 2)) ||
                              r.is(l.last + 2, ","));
-    if (!(called || here || to_whom || from_whom || whose_here)) continue;
+    // ("Drone, this is control.", "this is the drawing office.": the caller is the place)
+    const bool this_is =
+        start >= 2 && r.is(start - 1, "is") && r.is(start - 2, "this") && ends &&
+        (start == 2 || r.is(start - 3, ",") || detail::sentence_mark(r.word(start - 3)) ||
+         (start >= 3 && addressee(r.word(start - 3))));
+    if (!(called || here || to_whom || from_whom || whose_here || this_is)) continue;
     // (but a call that asks the robot over, "I need a hand in here", "come to us", names
     // its goal)
     bool asked_over = false;
     std::size_t at = 0;
     for (std::size_t k = l.last + 2; k < r.size() && !asked_over; ++k) {
-      asked_over = r.is(k, "us") ||
-                   (r.is(k, "here") &&
-                    (r.is(k - 1, "in") || r.is(k - 1, "over") || r.is(k - 1, "back") ||
-                     r.is(k - 1, "you") || r.verb(k - 1).kind == detail::verb_kind::motion));
+      asked_over =
+          r.is(k, "us") ||
+          (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") || r.is(k - 1, "back") ||
+                               r.is(k - 1, "you") || r.is(k - 1, "up") || r.is(k - 1, "down") ||
+                               r.verb(k - 1).kind == detail::verb_kind::motion));
       at = k;
     }
     if (!asked_over) {

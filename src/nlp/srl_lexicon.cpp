@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -82,6 +83,17 @@ const std::vector<std::string>& structure_words() {
 }  // namespace
 
 std::string corrected_word(std::string_view w) {
+  // (two letters swapped in a short word of structure: "adn", "tiem", "wiat")
+  if (w.size() >= 3 && w.size() <= 6) {
+    static const std::set<std::string, std::less<>> short_words = {
+        "and",   "then",  "time",  "wait",  "stay",  "from",  "into",  "once",  "each", "every",
+        "after", "visit", "avoid", "never", "there", "first", "until", "enter", "leave"};
+    for (std::size_t k = 0; k + 1 < w.size(); ++k) {
+      std::string swapped(w);
+      std::swap(swapped[k], swapped[k + 1]);
+      if (swapped != w && short_words.contains(swapped)) return swapped;
+    }
+  }
   if (w.size() < 4 ||
       !std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
     return {};

@@ -343,6 +343,15 @@ std::vector<token> tokenize(std::string_view instruction) {
     push_word(out, instruction, begin, end);
     i = end;
   }
+  // "No. 2 road", "no 3 gate": "no" before a number is "number" (and its period no full stop).
+  for (std::size_t k = 0; k + 1 < out.size(); ++k) {
+    if (out[k].norm != "no") continue;
+    const std::size_t at = out[k + 1].norm == "." && k + 2 < out.size() ? k + 2 : k + 1;
+    const std::string& next = out[at].norm;
+    if (out[at].punct || next.empty() || next[0] < '0' || next[0] > '9') continue;
+    out[k].norm = out[k].lemma = "number";
+    if (at == k + 2) out.erase(out.begin() + static_cast<std::ptrdiff_t>(k + 1));
+  }
   return out;
 }
 

@@ -789,6 +789,13 @@ const expectation glasshouse_cases[] = {
     {"", "go to returns, then sorting", "F (returns_room & F sorting_office)"},
     {"", "return to the tool shed and stay there for good", "F G tool_shed"},
     {"", "go to the cafe, a helicopter is landing", "F cafe"},
+    // "No. 2" is number 2; two letters swapped in a short structure word
+    {"", "go to No. 2 hangar, then no 1 hangar", "F (hangar_2 & F hangar_1)"},
+    {"", "go to the cafe adn the gift shop", "F cafe & F gift_shop"},
+    // a caller named by the place, or by what they do and where
+    {"", "Robot, this is the tool shed. Go to the cafe. Over.", "F cafe"},
+    {"", "Robot, this is the warden in the tool shed. Check the cafe for me.", "F cafe"},
+    {"", "Robot, this is the tool shed. Bring the hose up here, over.", "F tool_shed"},
     // a bare plural right after a carrying verb is a thing
     {"", "drop books at the tool shed", "F tool_shed"},
     // "there" after a goal reached without passing a place is the goal
