@@ -415,7 +415,8 @@ void add_elided(const lexicon& lex, const std::vector<token>& tokens,
     if (len < 2 || !e.context.empty()) continue;
     auto find_variant = [&](std::size_t at, bool first_slot) -> const entry* {
       if (cand[at].exact == UINT32_MAX) return nullptr;
-      if (detail::function_word(lex.keys[cand[at].exact])) return nullptr;
+      // (a capital letter is a letter, not the article: "A, B and C wings")
+      if (detail::function_word(lex.keys[cand[at].exact]) && tokens[at].text != "A") return nullptr;
       for (const auto& other : lex.entries) {
         if (other.body.size() != len || !other.context.empty() || other.proposition == e.proposition ||
             other.proposition == detail::ignored) {
@@ -665,8 +666,10 @@ std::vector<token> spell_out_families(const families& fam, std::vector<token> to
         }
         return last > 0 && detail::match_key(name[last - 1].lemma) == key;
       });
+      // ("bay a", and "a wing" beside "b wing": the name itself)
       const bool lettered = std::any_of(members.begin(), members.end(), [&](std::uint32_t p) {
-        return fam.names[p].size() == 2 && fam.names[p][1].norm == "a";
+        return fam.names[p].size() == 2 &&
+               (fam.names[p][1].norm == "a" || fam.names[p][0].norm == "a");
       });
       if (!heads || (tokens[i].norm == "a" && lettered)) continue;
     }

@@ -1247,7 +1247,16 @@ lexicon::lexicon(const domain& d) {
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
       for (const std::string& text : described.of[pi]) {
         if (!described.sole(text)) continue;
-        if (auto compiled = compile_phrase(text); compiled) add(pi, *compiled, text, true);
+        if (auto compiled = compile_phrase(text); compiled) {
+          add(pi, *compiled, text, true);
+          // (one word whose lemma is a function word is said as written: "visits" for the
+          // visits hall, not "every visit to X")
+          if (compiled->body.size() == 1 && compiled->body[0].size() == 1 &&
+              compiled->body[0][0] != text && function_word(compiled->body[0][0])) {
+            entries.back().written = text;
+            entries.back().written_only = true;
+          }
+        }
       }
       for (const std::string& text : where_one_goes.of[pi]) {
         if (!where_one_goes.sole(text)) continue;

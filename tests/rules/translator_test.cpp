@@ -629,6 +629,13 @@ name = "rare_books_room"
 [[proposition]]
 name = "landing_pad"
 [[proposition]]
+name = "a_block"
+[[proposition]]
+name = "b_block"
+[[proposition]]
+name = "visits_hall"
+description = "The visits hall (visits)."
+[[proposition]]
 name = "glasshouse_1"
 description = "Glasshouse 1, the tropical glasshouse with the palms."
 [[proposition]]
@@ -789,6 +796,12 @@ const expectation glasshouse_cases[] = {
     {"", "go to returns, then sorting", "F (returns_room & F sorting_office)"},
     {"", "return to the tool shed and stay there for good", "F G tool_shed"},
     {"", "go to the cafe, a helicopter is landing", "F cafe"},
+    // a lettered name that opens with "a" is that name, in lower case too; a capital letter
+    // in a list of letters before the plural
+    {"", "go to a block then b block", "F (a_block & F b_block)"},
+    {"", "patrol A and B blocks", "G F a_block & G F b_block"},
+    // a description's word whose lemma is a function word only as written
+    {"", "After every visit to the tool shed, go to visits.", "G (tool_shed -> F visits_hall)"},
     // "No. 2" is number 2; two letters swapped in a short structure word
     {"", "go to No. 2 hangar, then no 1 hangar", "F (hangar_2 & F hangar_1)"},
     {"", "go to the cafe adn the gift shop", "F cafe & F gift_shop"},
