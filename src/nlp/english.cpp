@@ -179,6 +179,11 @@ bool names_a_being(std::string_view lemma) {
   return being && second != 6 && second != 15;
 }
 
+bool may_name_a_person(std::string_view lemma) {
+  const auto [first, second] = sense_files(lemma);
+  return first == 18 || second == 18;
+}
+
 bool names_an_abstraction(std::string_view lemma) {
   // act 4, attribute 7, cognition 9, communication 10, event 11, feeling 12, motive 16,
   // phenomenon 19, process 22, quantity 23, relation 24, state 26, time 28

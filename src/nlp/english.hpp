@@ -35,6 +35,8 @@ namespace cottl::nlp::detail {
 /// True when a noun's first sense is a person, an animal, a plant, a food, a body part or a
 /// group (WordNet's files for them): "fans", "staff", "palm", "orchid" name no place.
 [[nodiscard]] bool names_a_being(std::string_view lemma);
+/// True when a noun's first or second sense is a person ("planner", "operator").
+[[nodiscard]] bool may_name_a_person(std::string_view lemma);
 /// Everyday words for the same kind of room or facility that WordNet files under different
 /// senses: "bathroom" and "loo" for "restroom", "front door" for "entrance", "car park" for
 /// "garage". Words joined by '_'; built in, so the same with or without WordNet.

@@ -324,8 +324,11 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
     return false;
   }
   // "take the mail to reception", "drop the coffee at X": what a carrying verb takes is a
-  // thing, even when its word is a name's modifier (the mail room, the coffee bar)
-  if (e.lone_word == detail::entry::lone::modifier && i >= 2) {
+  // thing, even when its word is a name's modifier (the mail room, the coffee bar) or its head
+  // noun ("take this cage to bay 2" beside a damaged goods cage)
+  // ("take the ramp up to level 3" is the way there)
+  if (e.lone_word != detail::entry::lone::none && i >= 2 &&
+      !(e.lone_word == detail::entry::lone::head && (next == "up" || next == "down"))) {
     const std::string_view det = tokens[i - 1].norm;
     const detail::verb_kind k = detail::lookup_verb(tokens[i - 2]).kind;
     if ((det == "the" || det == "this" || det == "that" || det == "my" || det == "your" ||
@@ -334,6 +337,14 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
          k == detail::verb_kind::put)) {
       return false;
     }
+  }
+  // (and one of a kind is no one place: "bring us an empty cage", "drop a cage at bay 1")
+  if (e.lone_word == detail::entry::lone::head && i >= 1) {
+    const std::size_t det = i >= 2 && detail::is_english_adjective(tokens[i - 1].norm) &&
+                                    !detail::function_word(detail::match_key(tokens[i - 1].lemma))
+                                ? i - 2
+                                : i - 1;
+    if (tokens[det].norm == "a" || tokens[det].norm == "an") return false;
   }
   // (and so is a bare plural right after it: "drop books at study room 2")
   if (e.lone_word == detail::entry::lone::modifier && i >= 1 && written != t.lemma &&

@@ -144,6 +144,7 @@ bool common_two_letter_word(std::string_view w) {
 
 // Context patterns of derived phrases: right after an article, or an article or a preposition.
 constexpr std::string_view after_article = "the|a|an|this|that|these|those ...1 ";
+constexpr std::string_view after_the = "the|this|that ...1 ";
 constexpr std::string_view after_article_or_preposition =
     "the|a|an|this|that|these|those|via|through|by|to|into|at|from|near|past ...1 ";
 
@@ -230,6 +231,8 @@ struct description_words {
   /// Other names in parentheses after a word: "The parade ring (the paddock)", "The loading bay
   /// (loading dock, goods in)", by the key of the word before them.
   std::vector<std::pair<std::string, std::string>> aliases;
+  /// The words it says in the plural ("the berth planners").
+  std::set<std::string> plurals;
   /// The noun phrases of two words or more that say what the place is, not where: "the big
   /// plenary hall" (not "next to the main hall").
   std::vector<std::vector<std::string>> headed;
@@ -293,6 +296,9 @@ description_words read_description(std::string_view text) {
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     if (content(k)) {
       out.words.insert(key_of(k));
+      if (tokens[k].norm != tokens[k].lemma && tokens[k].norm.ends_with('s')) {
+        out.plurals.insert(key_of(k));
+      }
       // (and as written, where a name has it so: "media" of "media centre", not "medium")
       if (const std::string written = match_key(tokens[k].norm);
           written != key_of(k) && !function_word(written)) {
@@ -1130,6 +1136,14 @@ lexicon::lexicon(const domain& d) {
           continue;
         }
         described.claim(pi, text);
+        // (and its head noun after "the", when its own: "the sorter" of "the conveyor sorter";
+        // not people there, "the berth planners")
+        if (const std::string& head = phrase.back();
+            !plain_words[pi].contains(head) && own_word(head, pi) && !names_a_being(head) &&
+            !(may_name_a_person(head) && said[pi].plurals.contains(head)) && head.size() >= 4 &&
+            is_english_noun(head)) {
+          described.claim(pi, std::string(after_the) + head);
+        }
         for (const std::string& syn : everyday_synonyms(joined)) {
           std::string spaced = syn;
           std::replace(spaced.begin(), spaced.end(), '_', ' ');

@@ -636,6 +636,11 @@ name = "b_block"
 name = "visits_hall"
 description = "The visits hall (visits)."
 [[proposition]]
+name = "damaged_goods_cage"
+[[proposition]]
+name = "sortation_belt"
+description = "The sortation belt, the conveyor sorter where the berth planners work."
+[[proposition]]
 name = "glasshouse_1"
 description = "Glasshouse 1, the tropical glasshouse with the palms."
 [[proposition]]
@@ -802,6 +807,12 @@ const expectation glasshouse_cases[] = {
     {"", "patrol A and B blocks", "G F a_block & G F b_block"},
     // a description's word whose lemma is a function word only as written
     {"", "After every visit to the tool shed, go to visits.", "G (tool_shed -> F visits_hall)"},
+    // a name's head noun carried, or one of a kind, is a thing
+    {"", "drop a cage at the tool shed", "F tool_shed"},
+    {"", "take this cage to the cafe, then go to the cage", "F (cafe & F damaged_goods_cage)"},
+    // a description's own head noun after "the"; not the people there
+    {"", "Do not leave the sorter.", "G sortation_belt"},
+    {"", "go to the cafe, the planners need a hand", "F cafe"},
     // "No. 2" is number 2; two letters swapped in a short structure word
     {"", "go to No. 2 hangar, then no 1 hangar", "F (hangar_2 & F hangar_1)"},
     {"", "go to the cafe adn the gift shop", "F cafe & F gift_shop"},
