@@ -86,8 +86,8 @@ std::string corrected_word(std::string_view w) {
   // (two letters swapped in a short word of structure: "adn", "tiem", "wiat")
   if (w.size() >= 3 && w.size() <= 6) {
     static const std::set<std::string, std::less<>> short_words = {
-        "and",   "then",  "time",  "wait",  "stay",  "from",  "into",  "once",  "each", "every",
-        "after", "visit", "avoid", "never", "there", "first", "until", "enter", "leave"};
+        "and",   "the",   "then",  "time",  "wait",  "stay",  "from",  "into",  "once",  "each",
+        "every", "after", "visit", "avoid", "never", "there", "first", "until", "enter", "leave"};
     for (std::size_t k = 0; k + 1 < w.size(); ++k) {
       std::string swapped(w);
       std::swap(swapped[k], swapped[k + 1]);

@@ -230,7 +230,11 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
       if (k == verb_kind::motion || k == verb_kind::traverse) c.path = true;
     }
     // "without touching X" forbids contact, not a route: an avoid like "avoiding X".
-    if ((r.path_preposition(i) && w != "touching") ||
+    // ("without flying over X", "without passing over X": over it on the way)
+    const bool over_on_the_way =
+        w == "over" && i > from && r.word(i - 1).ends_with("ing") &&
+        (r.verb(i - 1).kind == verb_kind::motion || r.verb(i - 1).kind == verb_kind::traverse);
+    if ((r.path_preposition(i) && w != "touching") || over_on_the_way ||
         (v.kind == verb_kind::traverse && std::string_view(v.lemma) != "touch")) {
       c.route = true;
     }

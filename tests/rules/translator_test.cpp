@@ -807,6 +807,10 @@ const expectation glasshouse_cases[] = {
     {"", "patrol A and B blocks", "G F a_block & G F b_block"},
     // a description's word whose lemma is a function word only as written
     {"", "After every visit to the tool shed, go to visits.", "G (tool_shed -> F visits_hall)"},
+    // flying over a place on the way is passing it; "teh" is "the"
+    {"", "get to the cafe without flying over the tool shed", "!tool_shed U cafe"},
+    {"", "go to the cafe or teh gift shop but dont go through the tool shed on the way",
+     "!tool_shed U (cafe | gift_shop)"},
     // a name's head noun carried, or one of a kind, is a thing
     {"", "drop a cage at the tool shed", "F tool_shed"},
     {"", "take this cage to the cafe, then go to the cage", "F (cafe & F damaged_goods_cage)"},
