@@ -182,6 +182,15 @@ std::vector<bool> response_scope(const nlp::labelling& l, std::size_t w) {
                         l.clauses[c].sentence)) {
         break;
       }
+      // (a clause after the response that only forbids is a rule of its own: "..., the
+      // lounge must be visited afterwards, and the pool deck is off limits")
+      const bool only_avoids =
+          std::any_of(l.roles.begin(), l.roles.end(),
+                      [&](const nlp::role_label& o) { return o.clause == c; }) &&
+          std::all_of(l.roles.begin(), l.roles.end(), [&](const nlp::role_label& o) {
+            return o.clause != c || (o.role == role::avoid && o.scope != nlp::scope::until);
+          });
+      if (c > w + 1 && only_avoids) break;
       in[c] = true;
     }
   } else if (w > 0) {

@@ -807,6 +807,11 @@ const expectation glasshouse_cases[] = {
     {"", "patrol A and B blocks", "G F a_block & G F b_block"},
     // a description's word whose lemma is a function word only as written
     {"", "After every visit to the tool shed, go to visits.", "G (tool_shed -> F visits_hall)"},
+    // a clause after a response that only forbids is a rule of its own
+    {"",
+     "Whenever the cafe is visited, the gift shop must be visited afterwards, and the tool "
+     "shed is off limits.",
+     "G (cafe -> F gift_shop) & G !tool_shed"},
     // flying over a place on the way is passing it; "teh" is "the"
     {"", "get to the cafe without flying over the tool shed", "!tool_shed U cafe"},
     {"", "go to the cafe or teh gift shop but dont go through the tool shed on the way",
