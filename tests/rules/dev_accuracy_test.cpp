@@ -168,66 +168,107 @@ TEST(new_domains, fourth_session_worlds) {
 
 // Written in the fifth session by helpers who had not read the code, each scored once on
 // arrival (the first look in the comment); the floors sit two points under the figure
-// measured at the end of the session.
+// measured at the end of the session (raised so at the end of the sixth, where it gained).
 constexpr hand_written fifth_session[] = {
     {"heldout50/platform", 0.90},  // 86.7%
-    {"heldout51/stadium", 0.89},   // 68.0%, no phrases
+    {"heldout51/stadium", 0.91},   // 68.0%, no phrases
     {"heldout52/cruise", 0.94},    // 82.7%
-    {"heldout53/garden", 0.91},    // 64.0%, no phrases
+    {"heldout53/garden", 0.92},    // 64.0%, no phrases
     // written after the families, descriptions, reordered names and call signs
     {"heldout54/brewery", 0.90},     // 80.7%
     {"heldout55/waterworks", 0.97},  // 82.7%, no phrases
     {"heldout56/dealer", 0.92},      // 92.7%
-    {"heldout57/backstage", 0.88},   // 78.0%, no phrases
+    {"heldout57/backstage", 0.89},   // 78.0%, no phrases
     // written after the first two batches' changes
     {"heldout58/depot", 0.92},         // 89.3%
     {"heldout59/sportscentre", 0.94},  // 91.3%, no phrases
     {"heldout60/cinema", 0.82},        // 81.3%
-    {"heldout61/recycling", 0.91},     // 88.7%, no phrases
+    {"heldout61/recycling", 0.93},     // 88.7%, no phrases
     // written after the first three batches' changes
-    {"heldout62/firestation", 0.90},  // 91.3%
-    {"heldout63/kitchen", 0.91},      // 92.0%, no phrases
-    {"heldout64/orchard", 0.91},      // 90.0%
+    {"heldout62/firestation", 0.92},  // 91.3%
+    {"heldout63/kitchen", 0.93},      // 92.0%, no phrases
+    {"heldout64/orchard", 0.92},      // 90.0%
     {"heldout65/carpark", 0.86},      // 85.3%, no phrases
     // written after the first four batches' changes
-    {"heldout66/marina", 0.93},    // 79.3%
+    {"heldout66/marina", 0.94},    // 79.3%
     {"heldout67/police", 0.85},    // 84.0%, no phrases
     {"heldout68/newsroom", 0.92},  // 93.3%
-    {"heldout69/dairy", 0.95},     // 97.3%, no phrases
+    {"heldout69/dairy", 0.96},     // 97.3%, no phrases
     // written after the first five batches' changes
     {"heldout70/services", 0.92},    // 90.7%
-    {"heldout71/cathedral", 0.86},   // 88.7%, no phrases
+    {"heldout71/cathedral", 0.87},   // 88.7%, no phrases
     {"heldout72/printworks", 0.89},  // 91.3%
     {"heldout73/rescue", 0.85},      // 87.3%, no phrases
     // written after the first six batches' changes
-    {"heldout74/observatory", 0.95},  // 97.3%
-    {"heldout75/depot", 0.80},        // 76.7%, no phrases
-    {"heldout76/pharma", 0.91},       // 75.3%
-    {"heldout77/festival", 0.88},     // 82.0%, no phrases
+    {"heldout74/observatory", 0.97},  // 97.3%
+    {"heldout75/depot", 0.91},        // 76.7%, no phrases
+    {"heldout76/pharma", 0.92},       // 75.3%
+    {"heldout77/festival", 0.89},     // 82.0%, no phrases
     // written after the first seven batches' changes
     {"heldout78/ferry", 0.96},        // 96.0%
-    {"heldout79/engbuilding", 0.88},  // 90.0%, no phrases
-    {"heldout80/quarry", 0.90},       // 90.7%
-    {"heldout81/carehome", 0.86},     // 87.3%, no phrases
+    {"heldout79/engbuilding", 0.94},  // 90.0%, no phrases
+    {"heldout80/quarry", 0.92},       // 90.7%
+    {"heldout81/carehome", 0.88},     // 87.3%, no phrases
     // written after the first eight batches' changes
     {"heldout82/laundry", 0.92},   // 94.7%
-    {"heldout83/cityhall", 0.91},  // 86.7%, no phrases
-    {"heldout84/yard", 0.84},      // 73.3%
+    {"heldout83/cityhall", 0.92},  // 86.7%, no phrases
+    {"heldout84/yard", 0.85},      // 73.3%
     {"heldout85/bakery", 0.96},    // 88.7%, no phrases
     // written after the first nine batches' changes
     {"heldout86/arena", 0.91},  // 89.3%
-    {"heldout87/dam", 0.86},    // 80.7%, no phrases
-    {"heldout88/union", 0.90},  // 91.3%
+    {"heldout87/dam", 0.87},    // 80.7%, no phrases
+    {"heldout88/union", 0.91},  // 91.3%
     {"heldout89/vet", 0.84},    // 70.0%, no phrases
     // written after all of the session's changes: the final translator's first looks
     {"heldout90/museum", 0.94},    // 96.0%
     {"heldout91/hostel", 0.90},    // 92.0%, no phrases
-    {"heldout92/port", 0.89},      // 91.3%
-    {"heldout93/softplay", 0.74},  // 76.0%, no phrases
+    {"heldout92/port", 0.90},      // 91.3%
+    {"heldout93/softplay", 0.94},  // 76.0%, no phrases
 };
 
 TEST(new_domains, fifth_session_worlds) {
   for (const hand_written& h : fifth_session) check_hand_written(h.set, h.floor);
+}
+
+// Written in the sixth session by helpers who had not read the code, each scored once on
+// arrival, on the translator as committed then (the first look in the comment); the floors
+// sit two points under the figure measured at the end of the session.
+constexpr hand_written sixth_session[] = {
+    // scored at the session's start (7ac19de)
+    {"heldout94/racecourse", 0.96},  // 92.0%, no phrases
+    {"heldout95/fishfarm", 0.92},    // 94.0%
+    {"heldout96/conference", 0.94},  // 88.7%, no phrases
+    {"heldout97/distillery", 0.90},  // 80.0%
+    // scored at d33292b
+    {"heldout98/prison", 0.92},     // 76.0%, no phrases
+    {"heldout99/shipyard", 0.96},   // 90.7%
+    {"heldout100/spa", 0.92},       // 93.3%, no phrases
+    {"heldout101/windfarm", 0.92},  // 93.3%
+    // scored at 7e82981
+    {"heldout102/barracks", 0.89},      // 66.7%, no phrases
+    {"heldout103/refinery", 0.89},      // 89.3%
+    {"heldout104/gardencentre", 0.94},  // 78.7%
+    {"heldout105/circuit", 0.90},       // 83.3%, no phrases
+    // scored at 0f687a4
+    {"heldout106/studylib", 0.93},   // 90.7%, no phrases
+    {"heldout107/cargoport", 0.84},  // 86.0%
+    {"heldout108/primary", 0.89},    // 58.7%, no phrases
+    {"heldout109/winery", 0.95},     // 96.7%
+    // scored at e1825e4
+    {"heldout110/leisurepool", 0.85},  // 86.7%, no phrases
+    {"heldout111/traindepot", 0.88},   // 85.3%
+    {"heldout112/emergency", 0.88},    // 90.7%, no phrases
+    {"heldout113/skipatrol", 0.93},    // 94.0%
+    // scored at 06bde02
+    {"heldout114/parcelhub", 0.90},   // 75.3%, no phrases
+    {"heldout115/safaripark", 0.87},  // 88.7%
+    {"heldout116/courthouse", 0.92},  // 94.7%, no phrases
+    {"heldout117/growfarm", 0.92},    // 94.0%
+                                      // FINAL_BATCH
+};
+
+TEST(new_domains, sixth_session_worlds) {
+  for (const hand_written& h : sixth_session) check_hand_written(h.set, h.floor);
 }
 
 }  // namespace
