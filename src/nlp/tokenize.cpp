@@ -75,22 +75,21 @@ std::string lower(std::string_view text) {
   // "naive" (names in formulas are plain ASCII).
   // (U+00E0 to U+00FF; æ, ð, ÷ and þ stay as they are)
   static constexpr std::string_view plain = "aaaaaaaceeeeiiiidnooooo-ouuuuyty";
-  std::string folded;
-  folded.reserve(out.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const auto c = static_cast<unsigned char>(out[i]);
-    if (c == 0xC3 && i + 1 < out.size()) {
-      const auto next = static_cast<unsigned char>(out[i + 1]);
-      if (next >= 0xA0 && next <= 0xBF && next != 0xB7 && next != 0xA6 && next != 0xBE &&
-          next != 0xB0) {
-        folded += plain[next - 0xA0];
+  if (out.find('\xC3') != std::string::npos) {
+    std::size_t to = 0;  // (in place: a letter is never longer plain)
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const auto c = static_cast<unsigned char>(out[i]);
+      const auto next = i + 1 < out.size() ? static_cast<unsigned char>(out[i + 1]) : 0;
+      if (c == 0xC3 && next >= 0xA0 && next <= 0xBF && next != 0xB7 && next != 0xA6 &&
+          next != 0xBE && next != 0xB0) {
+        out[to++] = plain[next - 0xA0];
         ++i;
-        continue;
+      } else {
+        out[to++] = out[i];
       }
     }
-    folded += out[i];
+    out.resize(to);
   }
-  out = std::move(folded);
   for (std::size_t i = 0; i + 2 < out.size(); ++i) {  // curly apostrophes read as '
     if (out.compare(i, 3, "\u2019") == 0 || out.compare(i, 3, "\u2018") == 0) out.replace(i, 3, "'");
   }
@@ -344,14 +343,18 @@ std::vector<token> tokenize(std::string_view instruction) {
     i = end;
   }
   // "No. 2 road", "no 3 gate": "no" before a number is "number" (and its period no full stop).
-  for (std::size_t k = 0; k + 1 < out.size(); ++k) {
-    if (out[k].norm != "no") continue;
+  std::size_t to = 0;  // (in place, once over: a long run of them is no square)
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (to != k) out[to] = std::move(out[k]);
+    token& t = out[to++];
+    if (t.norm != "no" || k + 1 >= out.size()) continue;
     const std::size_t at = out[k + 1].norm == "." && k + 2 < out.size() ? k + 2 : k + 1;
     const std::string& next = out[at].norm;
     if (out[at].punct || next.empty() || next[0] < '0' || next[0] > '9') continue;
-    out[k].norm = out[k].lemma = "number";
-    if (at == k + 2) out.erase(out.begin() + static_cast<std::ptrdiff_t>(k + 1));
+    t.norm = t.lemma = "number";
+    if (at == k + 2) ++k;  // (the period goes)
   }
+  out.resize(to);
   return out;
 }
 

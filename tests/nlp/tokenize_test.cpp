@@ -50,6 +50,7 @@ INSTANTIATE_TEST_SUITE_P(
         norm_case{"go \u201Cthere\u201D \u2014 fast", "go \u201C there \u201D \u2014 fast"},
         norm_case{"\u00C9COLE caf\u00E9", "ecole cafe"},
         norm_case{"na\u00EFve \u00F8ra \u00E6on", "naive ora \u00E6on"},
+        norm_case{"No. 2 road, no 3 gate. No.", "number 2 road , number 3 gate . no ."},
         norm_case{"the 1st and 3rd floor", "the 1st and 3rd floor"}, norm_case{"  \t\n ", ""},
         norm_case{"", ""}));
 
