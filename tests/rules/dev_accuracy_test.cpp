@@ -264,7 +264,15 @@ constexpr hand_written sixth_session[] = {
     {"heldout115/safaripark", 0.87},  // 88.7%
     {"heldout116/courthouse", 0.92},  // 94.7%, no phrases
     {"heldout117/growfarm", 0.92},    // 94.0%
-                                      // FINAL_BATCH
+    // scored on the session's final translator (e042703): first looks and figures alike
+    {"heldout118/hotelboh", 0.72},     // 74.0%, no phrases
+    {"heldout119/tunnelsite", 0.94},   // 96.7%
+    {"heldout120/deptstore", 0.87},    // 89.3%, no phrases
+    {"heldout121/polarbase", 0.92},    // 94.7%
+    {"heldout122/opera", 0.75},        // 77.3%, no phrases
+    {"heldout123/sewageworks", 0.92},  // 94.7%
+    {"heldout124/shelter", 0.90},      // 92.0%, no phrases
+    {"heldout125/lifeboat", 0.88},     // 90.0%
 };
 
 TEST(new_domains, sixth_session_worlds) {
