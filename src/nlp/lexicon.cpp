@@ -665,12 +665,16 @@ lexicon::lexicon(const domain& d) {
   // phrases they list, and not in their descriptions: "the shop" is the visitor shop, not the
   // cooperage, "the cooper's shop"; but "station" is not the packing station's alone where the
   // battery swap is "the battery swap station where ...")
+  std::vector<std::set<std::string>> description_keys(d.propositions.size());
+  for (std::uint32_t pi = 0; pi < d.propositions.size(); ++pi) {
+    if (!d.propositions[pi].description.empty())
+      description_keys[pi] = read_description(d.propositions[pi].description).words;
+  }
   auto sole_name_head = [&](const std::string& w, std::uint32_t pi) {
     if (!name_heads[pi].contains(w)) return false;
     const std::vector<std::uint32_t>& users = word_users[w];
     return std::none_of(users.begin(), users.end(), [&](std::uint32_t q) {
-      return q != pi && (name_words[q].contains(w) ||
-                         read_description(d.propositions[q].description).words.contains(w));
+      return q != pi && (name_words[q].contains(w) || description_keys[q].contains(w));
     });
   };
   // (and so does the head noun of the one name whose other words are only the setting's:

@@ -577,14 +577,6 @@ plan make_plan_without_response(const nlp::labelling& l, const nlp::domain& d,
       }
       continue;
     }
-    // "Go to A, then B. Don't enter X until you've been to C": the end of an avoidance after
-    // the goals, with nothing to do after it, is no goal of the sequence (the avoidance
-    // reaches it itself, in any order with A and B).
-    const bool trailing_bound =
-        bound_goal && !goals.empty() && goals.back().clause + 1 < ci &&
-        std::none_of(l.roles.begin(), l.roles.end(), [&](const nlp::role_label& o) {
-          return o.clause > ci && o.role != role::avoid;
-        });
     for (const nlp::role_label* r : in_clause) {
       switch (r->role) {
         case role::avoid:
