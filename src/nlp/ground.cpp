@@ -230,6 +230,12 @@ bool coordinator(const token& t) {
          t.norm == "nor";
 }
 
+// A verb that takes a thing somewhere: "take", "bring", "drop".
+bool carries(detail::verb_kind k) {
+  return k == detail::verb_kind::take || k == detail::verb_kind::carry ||
+         k == detail::verb_kind::put;
+}
+
 // Whether a derived entry (a word of a longer name, a synonym, a compound's first noun) names
 // its place at token i.
 bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::size_t i) {
@@ -333,8 +339,7 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
     const detail::verb_kind k = detail::lookup_verb(tokens[i - 2]).kind;
     if ((det == "the" || det == "this" || det == "that" || det == "my" || det == "your" ||
          det == "our" || det == "his" || det == "her" || det == "their") &&
-        (k == detail::verb_kind::take || k == detail::verb_kind::carry ||
-         k == detail::verb_kind::put)) {
+        carries(k)) {
       return false;
     }
   }
@@ -352,11 +357,7 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
       (next.empty() || tokens[i + 1].punct ||
        detail::function_word(detail::match_key(tokens[i + 1].lemma)) ||
        !detail::is_english_noun(tokens[i + 1].lemma))) {
-    const detail::verb_kind k = detail::lookup_verb(tokens[i - 1]).kind;
-    if (k == detail::verb_kind::take || k == detail::verb_kind::carry ||
-        k == detail::verb_kind::put) {
-      return false;
-    }
+    if (carries(detail::lookup_verb(tokens[i - 1]).kind)) return false;
   }
   // A lone word before a number names that number's place, not its own ("class 2" where
   // "class 1" is a phrase of the first classroom).

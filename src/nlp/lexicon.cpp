@@ -132,6 +132,13 @@ std::string leading_digits(std::string_view key) {
   return std::string(key.substr(0, k));
 }
 
+// Words from `from` on, a space between each: {"the", "tool", "shed"}, 1 -> "tool shed".
+std::string spaced(const std::vector<std::string>& words, std::size_t from = 0) {
+  std::string text;
+  for (std::size_t j = from; j < words.size(); ++j) text += (j == from ? "" : " ") + words[j];
+  return text;
+}
+
 // Two-letter words of everyday English that are no initials ("am", "ok", "ex").
 bool common_two_letter_word(std::string_view w) {
   static const std::unordered_set<std::string_view> words = {
@@ -260,9 +267,7 @@ void read_aliases(const std::vector<token>& tokens, std::size_t open,
         (part.size() > 1 || is_english_noun(singular_noun(part[0])) || !is_english_word(part[0]));
     // (and without the describing words it opens with: "the old hospital wing")
     for (std::size_t from = 0; fits && from < part.size(); ++from) {
-      std::string text;
-      for (std::size_t j = from; j < part.size(); ++j) text += (j == from ? "" : " ") + part[j];
-      out.emplace_back(before, std::move(text));
+      out.emplace_back(before, spaced(part, from));
       if (from + 1 == part.size() || !generic_adjective(part[from])) break;
     }
     part.clear();
@@ -535,9 +540,7 @@ lexicon::lexicon(const domain& d) {
   // Plain (context-free) phrases per proposition, to find the distinctive words.
   std::vector<std::set<std::string>> plain_words(d.propositions.size());
   std::vector<std::set<std::string>> single_words(d.propositions.size());
-  // (the words of the names themselves, not the phrases listed, and their head nouns)
-  std::vector<std::set<std::string>> name_words(d.propositions.size());
-  std::vector<std::set<std::string>> name_heads(d.propositions.size());
+  // (the names themselves, not the phrases listed)
   std::vector<std::vector<std::vector<slot_words>>> name_phrases(d.propositions.size());
   std::vector<std::vector<std::vector<slot_words>>> plain_phrases(d.propositions.size());
   std::vector<std::unordered_map<std::string, std::string>> written_as(d.propositions.size());
@@ -582,15 +585,9 @@ lexicon::lexicon(const domain& d) {
       if (!compiled) continue;  // parse_domain rejects these; an in-memory domain skips them
       if (compiled->context.empty()) {
         for (const auto& s : compiled->body) {
-          for (const auto& k : s) {
-            plain_words[pi].insert(k);
-            if (t < names) name_words[pi].insert(k);
-          }
+          for (const auto& k : s) plain_words[pi].insert(k);
         }
-        if (t < names) {
-          for (const auto& k : compiled->body.back()) name_heads[pi].insert(k);
-          name_phrases[pi].push_back(compiled->body);
-        }
+        if (t < names) name_phrases[pi].push_back(compiled->body);
         // (and the plurals as written, by their keys: "toilets" of "portable toilets"; not
         // "cooking" of "cooking area", which is as often a verb)
         std::string spaced = text;
@@ -665,16 +662,24 @@ lexicon::lexicon(const domain& d) {
   // phrases they list, and not in their descriptions: "the shop" is the visitor shop, not the
   // cooperage, "the cooper's shop"; but "station" is not the packing station's alone where the
   // battery swap is "the battery swap station where ...")
-  std::vector<std::set<std::string>> description_keys(d.propositions.size());
+  // (each description read once, here and for what it says of its place below)
+  std::vector<description_words> descriptions(d.propositions.size());
   for (std::uint32_t pi = 0; pi < d.propositions.size(); ++pi) {
-    if (!d.propositions[pi].description.empty())
-      description_keys[pi] = read_description(d.propositions[pi].description).words;
+    descriptions[pi] = read_description(d.propositions[pi].description);
   }
+  auto in_name = [&](const std::string& w, std::uint32_t pi, bool head_only) {
+    return std::any_of(name_phrases[pi].begin(), name_phrases[pi].end(), [&](const auto& body) {
+      return std::any_of(head_only ? body.end() - 1 : body.begin(), body.end(),
+                         [&](const slot_words& slot) {
+                           return std::find(slot.begin(), slot.end(), w) != slot.end();
+                         });
+    });
+  };
   auto sole_name_head = [&](const std::string& w, std::uint32_t pi) {
-    if (!name_heads[pi].contains(w)) return false;
+    if (!in_name(w, pi, true)) return false;
     const std::vector<std::uint32_t>& users = word_users[w];
     return std::none_of(users.begin(), users.end(), [&](std::uint32_t q) {
-      return q != pi && (name_words[q].contains(w) || description_keys[q].contains(w));
+      return q != pi && (in_name(w, q, false) || descriptions[q].words.contains(w));
     });
   };
   // (and so does the head noun of the one name whose other words are only the setting's:
@@ -1090,7 +1095,7 @@ lexicon::lexicon(const domain& d) {
     for (const std::string& w : read_description(d.description).words) everywhere.insert(w);
     for (const std::string& w : word_keys(d.name)) everywhere.insert(w);
     for (std::uint32_t pi = 0; pi < d.propositions.size(); ++pi) {
-      description_words dw = read_description(d.propositions[pi].description);
+      description_words dw = std::move(descriptions[pi]);
       const bool names_it = std::any_of(
           dw.words.begin(), dw.words.end(),
           [&](const std::string& w) { return plain_words[pi].contains(w) && !numeric_key(w); });
@@ -1210,9 +1215,7 @@ lexicon::lexicon(const domain& d) {
             })) {
           continue;
         }
-        std::string text;
-        for (const std::string& w : phrase) text += (text.empty() ? "" : " ") + w;
-        described.claim(pi, text);
+        described.claim(pi, spaced(phrase));
         for (const auto& name : plain_phrases[pi]) {
           const std::string& modifier = name[0].front();
           if (name.size() == 2 && !numeric_key(name.back().front()) &&
