@@ -40,9 +40,9 @@ std::string wordnet_dir() {
   return env != nullptr && *env != '\0' ? env : COTTL_WORDNET_DIR;
 }
 
-// The noun index: lemma -> the byte offsets of its first two senses in data.noun (0: none;
+// The noun index: lemma -> the byte offsets of its first three senses in data.noun (0: none;
 // data.noun starts with its licence, so no synset is at offset 0).
-using senses = std::array<long, 2>;
+using senses = std::array<long, 3>;
 using noun_index = std::unordered_map<std::string, senses, word_hash, std::equal_to<>>;
 
 // What is read of WordNet, each file once: every word, the nouns with their senses, the verbs.
@@ -54,10 +54,10 @@ struct wordnet {
   std::unordered_map<std::string, std::string, word_hash, std::equal_to<>> plurals;  ///< noun.exc
 };
 
-// The offsets of the first two senses on an index.noun line:
+// The offsets of the first three senses on an index.noun line:
 // lemma pos synset_cnt p_cnt [ptr_symbol...] sense_cnt tagsense_cnt synset_offset...
 senses first_senses(std::string_view line) {
-  senses offsets{0, 0};
+  senses offsets{0, 0, 0};
   std::size_t field = 0, pointers = 0, n = 0;
   while (!line.empty() && n < offsets.size()) {
     const std::size_t sp = line.find(' ');
@@ -148,7 +148,8 @@ std::string synset_at(long offset) {
 
 namespace {
 
-// The lexicographer files of a noun's first two senses (data.noun: synset_offset lex_filenum
+// The lexicographer files of a noun's first two senses that are no proper name (data.noun:
+// synset_offset lex_filenum
 // ...), -1 where WordNet has none. Read once per lemma: the grounder asks of the words of every
 // instruction, so each answer is kept rather than sought in data.noun again.
 std::array<int, 2> sense_files(std::string_view lemma) {
@@ -158,11 +159,14 @@ std::array<int, 2> sense_files(std::string_view lemma) {
   const std::lock_guard lock(data_mutex);
   if (const auto k = known.find(lemma); k != known.end()) return k->second;
   std::array<int, 2> files{-1, -1};
-  for (std::size_t s = 0; s < files.size(); ++s) {
-    if (it->second[s] == 0) continue;
-    const std::string line = synset_at(it->second[s]);
+  std::size_t n = 0;
+  for (const long offset : it->second) {
+    if (offset == 0 || n == files.size()) break;
+    const std::string line = synset_at(offset);
+    // (a proper name is no sense of the common noun: "Lodge" the physicist before the lodge)
+    if (line.find(" @i ") != std::string::npos) continue;
     const std::size_t sp = line.find(' ');
-    if (sp != std::string::npos) files[s] = std::atoi(line.c_str() + sp + 1);
+    if (sp != std::string::npos) files[n++] = std::atoi(line.c_str() + sp + 1);
   }
   known.emplace(std::string(lemma), files);
   return files;

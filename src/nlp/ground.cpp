@@ -222,7 +222,7 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
          before == "near" || before == "towards" || before == "toward" || before == "into" ||
          before == "from" || before == "by" || before == "around" || before == "beside" ||
          before == "over" || before == "above" || before == "under" || before == "and" ||
-         before == "or";
+         before == "or" || before == "in" || before == "between";
 }
 
 bool coordinator(const token& t) {
@@ -395,7 +395,13 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
     const bool after_list = b > 0 && (tokens[b - 1].norm == "," || tokens[b - 1].norm == "then");
     return after_list && (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]));
   };
-  return !inflected || (!written.ends_with("ed") && (located_after(tokens, i) || list_item()));
+  // (and so does one a list's order or a bound ends: "before housekeeping", "after sorting.")
+  const bool bound = i > 0 &&
+                     (tokens[i - 1].norm == "before" || tokens[i - 1].norm == "after" ||
+                      tokens[i - 1].norm == "until" || tokens[i - 1].norm == "till") &&
+                     (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]));
+  return !inflected ||
+         (!written.ends_with("ed") && (located_after(tokens, i) || list_item() || bound));
 }
 
 bool generic_place_noun(std::string_view w) {

@@ -243,6 +243,16 @@ struct description_words {
   /// The noun phrases of two words or more that say what the place is, not where: "the big
   /// plenary hall" (not "next to the main hall").
   std::vector<std::vector<std::string>> headed;
+  /// The noun phrase that renames the place after its name and a comma: "The brewery, the
+  /// brewhouse where …".
+  std::vector<std::string> renamed;
+  /// A noun phrase with a number inside: "the floor 3 service pantry" is {"floor"}, "3",
+  /// {"service", "pantry"}.
+  struct numbered_inside {
+    std::string before, number;
+    std::vector<std::string> after;
+  };
+  std::vector<numbered_inside> inside;
 };
 
 // The other names a description gives in parentheses after the word at `open - 1`: each of
@@ -284,6 +294,17 @@ void read_aliases(const std::vector<token>& tokens, std::size_t open,
   }
   flush();
 }
+
+// A word that is no place's alone but opens the name of one: one of position, "the back block",
+// "the top paddock"; the verb "clean" as an adjective, "the clean room".
+bool opening_modifier(std::string_view w) {
+  return w == "front" || w == "back" || w == "rear" || w == "top" || w == "bottom" ||
+         w == "middle" || w == "upper" || w == "lower" || w == "inner" || w == "outer" ||
+         w == "clean";
+}
+
+// Whether a word is a possessive with its apostrophe kept: "porter's".
+bool possessive(std::string_view w) { return w.size() > 2 && w.ends_with("'s"); }
 
 description_words read_description(std::string_view text) {
   description_words out;
@@ -347,6 +368,17 @@ description_words read_description(std::string_view text) {
     if (content(k + 1) && k + 2 < tokens.size() && !tokens[k + 2].punct &&
         numeric_key(key_of(k + 2)) && leading_digits(key_of(k + 2)) == key_of(k + 2)) {
       out.numbered.emplace_back(std::vector<std::string>{key_of(k + 1)}, key_of(k + 2));
+      // (and the nouns after the number: "the floor 3 service pantry")
+      std::size_t last = k + 3;
+      while (last < tokens.size() && last < k + 5 && !tokens[last].punct &&
+             is_english_noun(key_of(last)) && !numeric_key(key_of(last))) {
+        ++last;
+      }
+      if (last > k + 3 && is_english_noun(key_of(last - 1))) {
+        description_words::numbered_inside in{key_of(k + 1), key_of(k + 2), {}};
+        for (std::size_t j = k + 3; j < last; ++j) in.after.push_back(key_of(j));
+        out.inside.push_back(std::move(in));
+      }
     }
     // (what is said after a word of relation is another place: "next to the main hall", "at
     // the back of the auditorium")
@@ -358,19 +390,51 @@ description_words read_description(std::string_view text) {
                          before == "below" || before == "under" || before == "between" ||
                          before == "towards" || before == "beyond" || before == "facing";
     std::size_t end = k + 1;
+    // (whose place it is comes before it: "the monks' dining hall", "the abbey's reading room";
+    // with its noun that is a name too, "the porter's lodge")
+    std::size_t possessor = tokens.size();
+    if (end + 1 < tokens.size() && content(end + 1) &&
+        (possessive(tokens[end].norm) ||
+         (tokens[end].norm.ends_with('s') && tokens[end].end < text.size() &&
+          text[tokens[end].end] == '\''))) {
+      possessor = end++;
+    }
     while (end < tokens.size() && !tokens[end].punct && generic_adjective(key_of(end))) ++end;
     // (and a second one joined to it: "the gym and sports hall")
     for (int joined = 0; joined < 2; ++joined) {
-      const std::size_t first = end;
-      // (a plural ends a noun phrase: "where the directors meet")
-      while (content(end) && (end == first || tokens[end - 1].norm == tokens[end - 1].lemma)) ++end;
+      std::size_t first = end;
+      // (a word of position may open it: "the back block", "the top paddock")
+      if (end + 1 < tokens.size() && opening_modifier(tokens[end].norm) && content(end + 1) &&
+          is_english_noun(key_of(end + 1))) {
+        out.words.insert(tokens[end].norm);
+        ++end;
+      }
+      // (a plural ends a noun phrase: "where the directors meet"; "reading" does not)
+      while (content(end) && (end == first || tokens[end - 1].norm == tokens[end - 1].lemma ||
+                              !tokens[end - 1].norm.ends_with('s'))) {
+        ++end;
+      }
       if (end == first || end - first > 3) break;
       const std::string head = key_of(end - 1);
       if (!is_english_noun(head) && is_english_word(head)) break;
       std::vector<std::string> phrase;
       for (std::size_t j = first; j < end; ++j) phrase.push_back(key_of(j));
       if (!related && phrase.size() >= 2) out.headed.push_back(phrase);
-      out.phrases.push_back(std::move(phrase));
+      if (joined == 0 && k >= 2 && k <= 5 && tokens[k - 1].norm == "," &&
+          std::none_of(tokens.begin(), tokens.begin() + static_cast<std::ptrdiff_t>(k - 1),
+                       [](const token& t) { return t.punct; })) {
+        out.renamed = phrase;
+      }
+      if (joined == 0 && possessor < tokens.size() && phrase.size() <= 2 &&
+          tokens[possessor].norm.ends_with("'s")) {
+        std::vector<std::string> owned{tokens[possessor].norm};
+        owned.insert(owned.end(), phrase.begin(), phrase.end());
+        out.phrases.push_back(std::move(owned));
+      }
+      // (but what belongs to someone, in the plural, is a thing there: "the trams' underframes")
+      const bool owned_things = possessor < tokens.size() && joined == 0 && phrase.size() == 1 &&
+                                tokens[end - 1].norm != tokens[end - 1].lemma;
+      if (!owned_things) out.phrases.push_back(std::move(phrase));
       if (end + 1 >= tokens.size() || tokens[end].norm != "and" || !content(end + 1)) break;
       ++end;
     }
@@ -863,6 +927,16 @@ lexicon::lexicon(const domain& d) {
           !function_word(phrase[2].front())) {
         spoken.claim(pi, phrase[0].back() + "'s " + phrase[2].back());
       }
+      // (the device named for what is done there, after "the": "the charger" for the
+      // charging bay; not one who does it, "the loader")
+      if (phrase.size() == 2 && lower_word(phrase[0].back()) && phrase[0].back().ends_with("ing")) {
+        const std::string& done = phrase[0].front();
+        const std::string device = done.ends_with('e') ? done + "r" : done + "er";
+        if (device != phrase[0].back() && is_english_noun(device) && !names_a_being(device) &&
+            !may_name_a_person(device) && !others_use(device, pi)) {
+          spoken.claim(pi, std::string(after_the) + device);
+        }
+      }
       // (the number before the head noun, as in "2 Block", "number 3 warehouse")
       if (numbered && lower_word(phrase[phrase.size() - 2].back()) &&
           !function_word(phrase[phrase.size() - 2].front())) {
@@ -897,14 +971,18 @@ lexicon::lexicon(const domain& d) {
           spoken.claim(pi, letters + " " + number);
         }
       }
-      // (a lettered name with its letter first, in capitals: "C bay", "A bay" for "bay a")
-      if (phrase.size() == 2 && phrase[1].front().size() == 1 && phrase[1].front()[0] >= 'a' &&
-          phrase[1].front()[0] <= 'z' && lower_word(phrase[0].back())) {
-        const std::string letter_first = phrase[1].front() + " " + phrase[0].back();
+      // (a lettered name with its letter first, in capitals: "C bay", "A bay" for "bay a"; a
+      // longer one by its head noun, too: "block B", "B block" for "stable block b")
+      const std::string& last = phrase.back().front();
+      if (phrase.size() >= 2 && last.size() == 1 && last[0] >= 'a' && last[0] <= 'z' &&
+          std::all_of(phrase.begin(), phrase.end() - 1,
+                      [](const slot_words& sl) { return lower_word(sl.back()); })) {
+        const std::string& head = phrase[phrase.size() - 2].back();
+        if (phrase.size() > 2) spoken.claim(pi, head + " " + last);
+        const std::string letter_first = last + " " + head;
         spoken.claim(pi, letter_first);
         // ("a" and "i" are words too: "go to a bay" is any bay)
-        if (phrase[1].front() == "a" || phrase[1].front() == "i")
-          capital_first.insert(letter_first);
+        if (last == "a" || last == "i") capital_first.insert(letter_first);
       }
       // (a name that opens with an ordinal, by its number: "stage 2" for "second stage")
       if (phrase.size() >= 2 && numeric_key(phrase[0].front()) && phrase[0].front().size() > 1 &&
@@ -1140,7 +1218,11 @@ lexicon::lexicon(const domain& d) {
         }
         if (phrase.size() == 1) {
           if (!plain_words[pi].contains(phrase[0]) && !names_a_being(phrase[0])) {
-            where_one_goes.claim(pi, text);
+            // (one noun that renames the place is its name wherever it is said)
+            if (phrase == said[pi].renamed && phrase[0].size() >= 4)
+              described.claim(pi, text);
+            else
+              where_one_goes.claim(pi, text);
           }
           continue;
         }
@@ -1241,6 +1323,21 @@ lexicon::lexicon(const domain& d) {
           described.claim(pi, alias + " " + number);
           if (const std::size_t space = alias.rfind(' '); space != std::string::npos)
             described.claim(pi, alias.substr(space + 1) + " " + number);
+        }
+      }
+    }
+    // (a place named with a number inside: "the floor 3 service pantry" is also the "floor 3
+    // pantry", the "3rd floor pantry" and the "third floor service pantry")
+    for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
+      for (const auto& in : said[pi].inside) {
+        const std::string ordinal = ordinal_form({slot_words{in.before}, slot_words{in.number}});
+        std::string rest;
+        for (const std::string& w : in.after) rest += " " + w;
+        std::vector<std::string> tails{rest};
+        if (in.after.size() > 1) tails.push_back(" " + in.after.back());
+        for (const std::string& tail : tails) {
+          described.claim(pi, in.before + " " + in.number + tail);
+          if (!ordinal.empty()) described.claim(pi, ordinal + tail);
         }
       }
     }

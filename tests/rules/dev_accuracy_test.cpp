@@ -279,5 +279,21 @@ TEST(new_domains, sixth_session_worlds) {
   for (const hand_written& h : sixth_session) check_hand_written(h.set, h.floor);
 }
 
+// Written in the seventh session the same way, each scored once on arrival (the first look in
+// the comment); the floors sit two points under the figure measured at the end of the session.
+constexpr hand_written seventh_session[] = {
+    // scored at the session's start (693a7f1)
+    {"heldout126/digsite", 0.92},      // 94.0%
+    {"heldout127/monastery", 0.82},    // 84.7%, no phrases
+    {"heldout128/launchsite", 0.84},   // 86.7%
+    {"heldout129/equestrian", 0.69},   // 71.3%, no phrases
+    {"heldout130/textilemill", 0.82},  // 84.7%
+    {"heldout131/halls", 0.86},        // 88.0%, no phrases
+};
+
+TEST(new_domains, seventh_session_worlds) {
+  for (const hand_written& h : seventh_session) check_hand_written(h.set, h.floor);
+}
+
 }  // namespace
 }  // namespace cottl::rules

@@ -866,6 +866,92 @@ TEST(rules_translator, new_domain_from_descriptions) {
   expect_world(glasshouses_toml, "gardens.toml", glasshouse_cases);
 }
 
+// A world described the way a yard, an abbey and a hotel's back of house name their places:
+// by position ("the back block"), by whose it is ("the porter's lodge"), by a second name
+// after a comma, by a number inside ("the floor 3 service pantry").
+constexpr const char* stables_toml = R"toml(
+name = "stables"
+syntax = "infix"
+description = "A yard robot at a riding school beside an old abbey."
+[[proposition]]
+name = "stable_block_a"
+description = "Stable block A, the front block of loose boxes."
+[[proposition]]
+name = "stable_block_b"
+description = "Stable block B, the back block by the lane."
+[[proposition]]
+name = "paddock_1"
+description = "Paddock 1, the top paddock up by the road."
+[[proposition]]
+name = "paddock_2"
+description = "Paddock 2, the bottom paddock by the stream."
+[[proposition]]
+name = "gatehouse"
+description = "The gatehouse, with the porter's lodge where parcels arrive."
+[[proposition]]
+name = "refectory"
+description = "The refectory, the monks' dining hall."
+[[proposition]]
+name = "brewery"
+description = "The brewery, the brewhouse where the beer is made."
+[[proposition]]
+name = "library"
+description = "The library, the abbey's book collection and reading room."
+[[proposition]]
+name = "tack_room"
+[[proposition]]
+name = "vet_building"
+description = "The vet building with the clean room where the operations are done."
+[[proposition]]
+name = "charging_bay"
+[[proposition]]
+name = "housekeeping_office"
+[[proposition]]
+name = "pantry_3"
+description = "The floor 3 service pantry on the third floor."
+[[proposition]]
+name = "pantry_7"
+description = "The floor 7 service pantry on the seventh floor."
+[[proposition]]
+name = "pit_1"
+description = "Maintenance pit 1, where the trams' underframes are inspected."
+[[proposition]]
+name = "pit_2"
+)toml";
+
+const expectation stables_cases[] = {
+    // a word of position opens a description's name
+    {"", "go to the back block", "F stable_block_b"},
+    {"", "remain in the top paddock", "G paddock_1"},
+    {"", "head for the bottom paddock and stay there", "F G paddock_2"},
+    // a lettered name of three words by its head noun and letter, either way round
+    {"", "go to block A, then B block", "F (stable_block_a & F stable_block_b)"},
+    // whose place it is: the possessor's noun, and the name without it
+    {"", "come to the lodge", "F gatehouse"},
+    {"", "the porters lodge then the dining hall", "F (gatehouse & F refectory)"},
+    {"", "take the post to the reading room", "F library"},
+    // one noun that renames the place after a comma is its name anywhere
+    {"", "the brewhouse is off limits", "G !brewery"},
+    // "clean" before a noun is no verb
+    {"", "never enter the clean room", "G !vet_building"},
+    // the device named for what is done there
+    {"", "park at the charger", "F G charging_bay"},
+    // a name's word in -ing after "in", "between", or ending a bound
+    {"", "never be in housekeeping or the tack room", "G !housekeeping_office & G !tack_room"},
+    {"", "do not enter the tack room before housekeeping", "!tack_room U housekeeping_office"},
+    // a number inside the name, and as an ordinal
+    {"", "go to the 7th floor pantry", "F pantry_7"},
+    {"", "the third-floor pantry then the floor 7 pantry", "F (pantry_3 & F pantry_7)"},
+    {"", "go to the front block and the seventh floor pantry in any order",
+     "F stable_block_a & F pantry_7"},
+    // what belongs to someone, in the plural, is a thing there
+    {"", "inspect the underframe on pit 2", "F pit_2"},
+};
+
+TEST(rules_translator, new_domain_described_by_position_owner_and_number) {
+  expect_world(stables_toml, "stables.toml", stables_cases);
+}
+
 // Far more than a planning task: an error that says so, not an answer, whatever the shape.
 TEST(rules_translator, too_many_subgoals_is_an_error) {
   auto d = nlp::parse_domain(station_toml, "station.toml");
