@@ -253,6 +253,8 @@ struct description_words {
     std::vector<std::string> after;
   };
   std::vector<numbered_inside> inside;
+  /// Which of a family it is: "the second of the three lettered blocks" is "2nd".
+  std::string ordinal_of;
 };
 
 // The other names a description gives in parentheses after the word at `open - 1`: each of
@@ -362,6 +364,10 @@ description_words read_description(std::string_view text) {
         for (std::size_t j = k + 2; j < end; ++j) phrase.push_back(key_of(j));
         out.numbered.emplace_back(std::move(phrase), leading_digits(ordinal));
       }
+    }
+    if (w == "the" && k + 2 < tokens.size() && tokens[k + 2].norm == "of" && numeric_key(ordinal) &&
+        leading_digits(ordinal) != ordinal) {
+      out.ordinal_of = ordinal;
     }
     if (w != "the" && w != "a" && w != "an" && w != "its" && w != "their") continue;
     // (a word and a number after an article: "the Year 1 class")
@@ -739,11 +745,19 @@ lexicon::lexicon(const domain& d) {
                          });
     });
   };
+  // (and so does one the others' names have only before their head, where no description
+  // makes it a head: "the stage" is the main stage, not the stage door)
+  auto heads_a_phrase = [&](const std::string& w, std::uint32_t q) {
+    return std::any_of(descriptions[q].phrases.begin(), descriptions[q].phrases.end(),
+                       [&](const std::vector<std::string>& p) { return p.back() == w; });
+  };
   auto sole_name_head = [&](const std::string& w, std::uint32_t pi) {
     if (!in_name(w, pi, true)) return false;
     const std::vector<std::uint32_t>& users = word_users[w];
     return std::none_of(users.begin(), users.end(), [&](std::uint32_t q) {
-      return q != pi && (in_name(w, q, false) || descriptions[q].words.contains(w));
+      if (q == pi) return false;
+      if (in_name(w, q, false)) return in_name(w, q, true) || heads_a_phrase(w, q);
+      return descriptions[q].words.contains(w);
     });
   };
   // (and so does the head noun of the one name whose other words are only the setting's:
@@ -1188,8 +1202,29 @@ lexicon::lexicon(const domain& d) {
              !everywhere.contains(w);
     };
     claims described(d.propositions.size()), where_one_goes(d.propositions.size());
+    // (a phrase that is another place's name, or has one inside)
+    auto someones_name = [&](const std::vector<std::string>& phrase, std::uint32_t pi) {
+      for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
+        if (qi == pi) continue;
+        for (const auto& name : plain_phrases[qi]) {
+          if (name.size() > phrase.size()) continue;
+          for (std::size_t at = 0; at + name.size() <= phrase.size(); ++at) {
+            bool all = true;
+            for (std::size_t j = 0; j < name.size() && all; ++j)
+              all = name[j].front() == phrase[at + j];
+            if (all) return true;
+          }
+        }
+      }
+      return false;
+    };
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
       for (std::vector<std::string> phrase : said[pi].phrases) {
+        // (the noun phrase that renames it after a comma is its name, whatever its words:
+        // "The laundrette, the laundry room with …" where laundry is carried everywhere)
+        if (phrase.size() >= 2 && phrase == said[pi].renamed && !someones_name(phrase, pi)) {
+          described.claim(pi, spaced(phrase));
+        }
         // (the domain's own words name no one place: "the marina shop" is "the shop")
         if (phrase.size() >= 2) {
           std::erase_if(phrase, [&](const std::string& w) {
@@ -1272,21 +1307,6 @@ lexicon::lexicon(const domain& d) {
     // (a phrase whose words before its head noun are its own, and whose head is no other
     // place's name: "the big plenary hall", "the gym and sports hall" beside an exhibition
     // hall; and the name's modifier with that head: "main hall" for the main auditorium)
-    auto someones_name = [&](const std::vector<std::string>& phrase, std::uint32_t pi) {
-      for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
-        if (qi == pi) continue;
-        for (const auto& name : plain_phrases[qi]) {
-          if (name.size() > phrase.size()) continue;
-          for (std::size_t at = 0; at + name.size() <= phrase.size(); ++at) {
-            bool all = true;
-            for (std::size_t j = 0; j < name.size() && all; ++j)
-              all = name[j].front() == phrase[at + j];
-            if (all) return true;
-          }
-        }
-      }
-      return false;
-    };
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
       for (const auto& phrase : said[pi].headed) {
         const std::string& head = phrase.back();
@@ -1339,6 +1359,17 @@ lexicon::lexicon(const domain& d) {
           described.claim(pi, in.before + " " + in.number + tail);
           if (!ordinal.empty()) described.claim(pi, ordinal + tail);
         }
+      }
+    }
+    // (a lettered place said with the ordinal its description gives: "the third block" for
+    // "Block C, the third of the three lettered blocks")
+    for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
+      if (said[pi].ordinal_of.empty()) continue;
+      for (const auto& name : plain_phrases[pi]) {
+        const std::string& id = name.back().front();
+        if (name.size() < 2 || id.size() != 1 || id[0] < 'a' || id[0] > 'z') continue;
+        described.claim(pi, std::string(after_article) + said[pi].ordinal_of + " " +
+                                name[name.size() - 2].front());
       }
     }
     // (a numbered place said with its number: "fermentation vessel 1", "fv1", "fv 1")

@@ -241,8 +241,14 @@ void drop_callers(const detail::reader& r, labelling& out) {
     bool asked_over = false;
     std::size_t at = 0;
     for (std::size_t k = l.last + 2; k < r.size() && !asked_over; ++k) {
+      // ("come straight over please": over to the caller)
+      const std::size_t verb =
+          k >= 1 && (r.is(k - 1, "straight") || r.is(k - 1, "right")) ? k - 2 : k - 1;
+      const bool come_over = r.is(k, "over") && r.is(verb, "come") &&
+                             (k + 1 >= r.size() || out.ground.tokens[k + 1].punct ||
+                              r.is(k + 1, "please") || r.is(k + 1, "now") || r.is(k + 1, "asap"));
       asked_over =
-          r.is(k, "us") ||
+          r.is(k, "us") || come_over ||
           (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") || r.is(k - 1, "back") ||
                                r.is(k - 1, "you") || r.is(k - 1, "up") || r.is(k - 1, "down") ||
                                r.verb(k - 1).kind == detail::verb_kind::motion));
