@@ -196,11 +196,21 @@ bool better(const entry& a, std::size_t alen, double ascore, const entry& b, std
 bool located_after(const std::vector<token>& tokens, std::size_t i) {
   if (i < 1) return false;
   std::size_t b = i - 1;  // the word before, past an article
-  if (tokens[b].norm == "the" || tokens[b].norm == "those") {
+  bool bare_plural = false;
+  const std::string_view det = tokens[b].norm;
+  if (det == "the" || det == "those" || det == "your" || det == "its" || det == "our") {
     if (b == 0) return false;
     --b;
   } else if (!tokens[i].norm.ends_with("ing")) {
-    return false;  // ("moving containers"; but "to packing", "between the bay and packing")
+    // ("moving containers"; but "to packing", "between the bay and packing", and a
+    // department in the plural after a preposition, "to collections", "at valuations")
+    if (!tokens[i].norm.ends_with('s')) return false;
+    bare_plural = true;
+  }
+  if (bare_plural) {
+    const std::string_view p = tokens[b].norm;
+    return p == "to" || p == "at" || p == "into" || p == "from" || p == "via" || p == "through" ||
+           p == "between" || p == "near" || p == "towards" || p == "toward" || p == "past";
   }
   const std::string_view before = tokens[b].norm;
   // ("visit the printers", "pass the elevators", "avoid the stairs", "check the toilets")
@@ -259,6 +269,8 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
            before == "towards" || before == "from" || out_of;
   }
   if (!e.context.empty()) {
+    // (one of a kind is no place: "there's a sale on" beside the saleroom)
+    if (i > 0 && (tokens[i - 1].norm == "a" || tokens[i - 1].norm == "an")) return false;
     // Read after an article ("the camp" of "campsite"), it is not the first noun of a compound
     // itself ("the water tower").
     const std::size_t after = i + e.body.size();
@@ -380,7 +392,8 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   }
   // (a name's word in -ing said in another form is the verb: "we'll load you up" beside a
   // loading bay)
-  if (e.body.size() == 1 && e.written.ends_with("ing") && bare(written) != bare(e.written)) {
+  if (e.body.size() == 1 && e.written.ends_with("ing") && bare(written) != bare(e.written) &&
+      detail::is_english_word(written)) {
     return false;
   }
   const bool inflected = e.body.size() == 1 && written != t.lemma && written != e.phrase &&
@@ -393,7 +406,8 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
     std::size_t b = i;
     if (b > 0 && tokens[b - 1].norm == "the") --b;
     const bool after_list = b > 0 && (tokens[b - 1].norm == "," || tokens[b - 1].norm == "then");
-    return after_list && (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]));
+    return after_list &&
+           (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]) || next == "then");
   };
   // (and so does one a list's order or a bound ends: "before housekeeping", "after sorting.")
   const bool bound = i > 0 &&

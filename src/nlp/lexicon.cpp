@@ -85,6 +85,7 @@ const std::unordered_set<std::string_view>& generic_adjectives() {
       "certain", "particular", "specific",    "new",       "old",      "different", "main",
       "final",   "last",       "previous",    "following", "current",  "correct",   "right",
       "left",    "wrong",      "opposite",    "separate",  "single",   "colored",   "coloured",
+      "own",
   };
   return words;
 }
@@ -152,6 +153,7 @@ bool common_two_letter_word(std::string_view w) {
 // Context patterns of derived phrases: right after an article, or an article or a preposition.
 constexpr std::string_view after_article = "the|a|an|this|that|these|those ...1 ";
 constexpr std::string_view after_the = "the|this|that ...1 ";
+constexpr std::string_view after_the_or_yours = "the|this|that|your|its ...1 ";
 constexpr std::string_view after_article_or_preposition =
     "the|a|an|this|that|these|those|via|through|by|to|into|at|from|near|past ...1 ";
 
@@ -238,6 +240,8 @@ struct description_words {
   /// Other names in parentheses after a word: "The parade ring (the paddock)", "The loading bay
   /// (loading dock, goods in)", by the key of the word before them.
   std::vector<std::pair<std::string, std::string>> aliases;
+  /// Those of them in the opening noun phrase, which name the place whatever the word before.
+  std::set<std::string> opening_aliases;
   /// The words it says in the plural ("the berth planners").
   std::set<std::string> plurals;
   /// The noun phrases of two words or more that say what the place is, not where: "the big
@@ -302,7 +306,7 @@ void read_aliases(const std::vector<token>& tokens, std::size_t open,
 bool opening_modifier(std::string_view w) {
   return w == "front" || w == "back" || w == "rear" || w == "top" || w == "bottom" ||
          w == "middle" || w == "upper" || w == "lower" || w == "inner" || w == "outer" ||
-         w == "clean";
+         w == "side" || w == "clean";
 }
 
 // Whether a word is a possessive with its apostrophe kept: "porter's".
@@ -314,7 +318,16 @@ description_words read_description(std::string_view text) {
   // (irregular plurals by WordNet: "cacti")
   auto key_of = [&](std::size_t k) {
     const std::string& lemma = tokens[k].lemma;
-    return match_key(is_english_noun(lemma) ? lemma : singular_noun(lemma));
+    std::string key = match_key(is_english_noun(lemma) ? lemma : singular_noun(lemma));
+    // (a noun in -ing whose verb names no place is the noun before a noun: "the landing
+    // pad", not "a conservatory looking onto the garden")
+    if (const std::string& w = tokens[k].norm;
+        function_word(key) && w.ends_with("ing") && !function_word(w) && is_english_noun(w) &&
+        k + 1 < tokens.size() && !tokens[k + 1].punct && is_english_noun(tokens[k + 1].lemma) &&
+        !function_word(tokens[k + 1].lemma)) {
+      key = w;
+    }
+    return key;
   };
   auto content = [&](std::size_t k) {
     if (k >= tokens.size() || tokens[k].punct) return false;
@@ -334,7 +347,16 @@ description_words read_description(std::string_view text) {
       }
     }
     if (tokens[k].norm == "(" && k > 0 && !tokens[k - 1].punct) {
+      // (in the opening noun phrase, the one that names the place, they name it whatever
+      // the word before: "The fruit and veg stalls (the greengrocers)")
+      const bool opening =
+          k <= 6 && std::none_of(tokens.begin(), tokens.begin() + static_cast<std::ptrdiff_t>(k),
+                                 [](const token& t) { return t.punct; });
+      const std::size_t had = out.aliases.size();
       read_aliases(tokens, k, out.aliases, key_of(k - 1));
+      for (std::size_t a = had; opening && a < out.aliases.size(); ++a) {
+        out.opening_aliases.insert(out.aliases[a].second);
+      }
     }
     // ("Fermentation tank 1, the first fermentation vessel")
     if ((k == 0 || tokens[k - 1].punct) && content(k)) {
@@ -399,12 +421,13 @@ description_words read_description(std::string_view text) {
     // (whose place it is comes before it: "the monks' dining hall", "the abbey's reading room";
     // with its noun that is a name too, "the porter's lodge")
     std::size_t possessor = tokens.size();
-    if (end + 1 < tokens.size() && content(end + 1) &&
+    if (end + 1 < tokens.size() && (content(end + 1) || generic_adjective(key_of(end + 1))) &&
         (possessive(tokens[end].norm) ||
          (tokens[end].norm.ends_with('s') && tokens[end].end < text.size() &&
           text[tokens[end].end] == '\''))) {
       possessor = end++;
     }
+    const std::size_t described_from = end;
     while (end < tokens.size() && !tokens[end].punct && generic_adjective(key_of(end))) ++end;
     // (and a second one joined to it: "the gym and sports hall")
     for (int joined = 0; joined < 2; ++joined) {
@@ -420,6 +443,11 @@ description_words read_description(std::string_view text) {
                               !tokens[end - 1].norm.ends_with('s'))) {
         ++end;
       }
+      // (a word after its head noun that is none ends it: "the landing pad below the hut")
+      while (end > first + 1 && !is_english_noun(key_of(end - 1)) &&
+             is_english_word(key_of(end - 1)) && is_english_noun(key_of(end - 2))) {
+        --end;
+      }
       if (end == first || end - first > 3) break;
       const std::string head = key_of(end - 1);
       if (!is_english_noun(head) && is_english_word(head)) break;
@@ -430,6 +458,11 @@ description_words read_description(std::string_view text) {
           std::none_of(tokens.begin(), tokens.begin() + static_cast<std::ptrdiff_t>(k - 1),
                        [](const token& t) { return t.punct; })) {
         out.renamed = phrase;
+        // (with the describing word it opens with: "Entrance 1, the main doors")
+        if (first == described_from + 1 && phrase.size() == 1) {
+          out.renamed.insert(out.renamed.begin(), key_of(described_from));
+          out.phrases.push_back(out.renamed);
+        }
       }
       if (joined == 0 && possessor < tokens.size() && phrase.size() <= 2 &&
           tokens[possessor].norm.ends_with("'s")) {
@@ -751,12 +784,24 @@ lexicon::lexicon(const domain& d) {
     return std::any_of(descriptions[q].phrases.begin(), descriptions[q].phrases.end(),
                        [&](const std::vector<std::string>& p) { return p.back() == w; });
   };
+  // (not a word of the domain's own name, which is the whole place: "the market" in a
+  // markethall beside its fish market and market office)
+  std::set<std::string> domain_words;
+  for (const std::string& w : word_keys(d.name)) {
+    domain_words.insert(w);
+    if (const std::size_t k = noun_split(w, 3); k != 0) {
+      domain_words.insert(w.substr(0, k));
+      domain_words.insert(w.substr(k));
+    }
+  }
   auto sole_name_head = [&](const std::string& w, std::uint32_t pi) {
     if (!in_name(w, pi, true)) return false;
     const std::vector<std::uint32_t>& users = word_users[w];
     return std::none_of(users.begin(), users.end(), [&](std::uint32_t q) {
       if (q == pi) return false;
-      if (in_name(w, q, false)) return in_name(w, q, true) || heads_a_phrase(w, q);
+      if (in_name(w, q, false)) {
+        return in_name(w, q, true) || heads_a_phrase(w, q) || domain_words.contains(w);
+      }
       return descriptions[q].words.contains(w);
     });
   };
@@ -818,15 +863,25 @@ lexicon::lexicon(const domain& d) {
           (w.size() < 3 && !code && !initials)) {
         continue;
       }
+      const bool ends_one =
+          std::any_of(plain_phrases[pi].begin(), plain_phrases[pi].end(), [&](const auto& phrase) {
+            return std::find(phrase.back().begin(), phrase.back().end(), w) != phrase.back().end();
+          });
+      // (a name's describing word that three other places' descriptions use names where they
+      // all are, not this one: "the hut" of the hut terrace, at a refuge whose rooms are all
+      // "of the hut")
+      if (!ends_one) {
+        std::size_t elsewhere = 0;
+        for (std::uint32_t q = 0; q < descriptions.size(); ++q) {
+          if (q != pi && descriptions[q].words.contains(w)) ++elsewhere;
+        }
+        if (elsewhere >= 3) continue;
+      }
       phrase_pattern p;
       p.body.push_back(slot_words{w});
       add(pi, p, w, true);
       entries.back().located = initials;
       entries.back().written_only = written_only;
-      const bool ends_one =
-          std::any_of(plain_phrases[pi].begin(), plain_phrases[pi].end(), [&](const auto& phrase) {
-            return std::find(phrase.back().begin(), phrase.back().end(), w) != phrase.back().end();
-          });
       entries.back().lone_word = ends_one ? entry::lone::head : entry::lone::modifier;
       if (const auto it = written_as[pi].find(w); it != written_as[pi].end()) {
         entries.back().written = it->second;
@@ -948,7 +1003,7 @@ lexicon::lexicon(const domain& d) {
         const std::string device = done.ends_with('e') ? done + "r" : done + "er";
         if (device != phrase[0].back() && is_english_noun(device) && !names_a_being(device) &&
             !may_name_a_person(device) && !others_use(device, pi)) {
-          spoken.claim(pi, std::string(after_the) + device);
+          spoken.claim(pi, std::string(after_the_or_yours) + device);
         }
       }
       // (the number before the head noun, as in "2 Block", "number 3 warehouse")
@@ -1224,6 +1279,15 @@ lexicon::lexicon(const domain& d) {
         // "The laundrette, the laundry room with …" where laundry is carried everywhere)
         if (phrase.size() >= 2 && phrase == said[pi].renamed && !someones_name(phrase, pi)) {
           described.claim(pi, spaced(phrase));
+          // (and its describing word with the name's head noun: "the main entrance" of
+          // "Entrance 1, the main doors")
+          if (phrase.size() == 2) {
+            for (const auto& name : plain_phrases[pi]) {
+              const bool numbered = name.size() >= 2 && numeric_key(name.back().front());
+              if (name.size() != (numbered ? 2 : 1)) continue;
+              described.claim(pi, phrase[0] + " " + name[0].front());
+            }
+          }
         }
         // (the domain's own words name no one place: "the marina shop" is "the shop")
         if (phrase.size() >= 2) {
@@ -1266,7 +1330,8 @@ lexicon::lexicon(const domain& d) {
         // not people there, "the berth planners")
         if (const std::string& head = phrase.back();
             !plain_words[pi].contains(head) && own_word(head, pi) && !names_a_being(head) &&
-            !(may_name_a_person(head) && said[pi].plurals.contains(head)) && head.size() >= 4 &&
+            !(may_name_a_person(head) && said[pi].plurals.contains(head)) &&
+            (head.size() >= 4 || (head.size() == 3 && phrase == said[pi].renamed)) &&
             is_english_noun(head)) {
           described.claim(pi, std::string(after_the) + head);
         }
@@ -1331,7 +1396,9 @@ lexicon::lexicon(const domain& d) {
     // (the other names it gives in parentheses after the name: "The parade ring (the paddock)")
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
       for (const auto& [before, alias] : said[pi].aliases) {
-        if (plain_words[pi].contains(before)) described.claim(pi, alias);
+        if (plain_words[pi].contains(before) || said[pi].opening_aliases.contains(alias)) {
+          described.claim(pi, alias);
+        }
         // (after the head noun of a numbered family, with the member's number: "the three
         // numbered team garages (pit boxes)" makes "box 2" of garage 2)
         for (const auto& name : plain_phrases[pi]) {

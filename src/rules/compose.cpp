@@ -89,9 +89,13 @@ std::vector<std::size_t> clause_order(const nlp::labelling& l) {
         order.erase(order.begin() + static_cast<long>(pc));
         order.insert(order.begin() + static_cast<long>(pp), c);
       }
-    } else if (cl.link == nlp::link::before && c == 0 && l.clauses.size() > 1) {
-      order.erase(order.begin());
-      order.insert(order.begin() + 1, 0);
+    } else if (cl.link == nlp::link::before && c + 1 < l.clauses.size() &&
+               std::none_of(order.begin(), order.begin() + static_cast<long>(pos(c)),
+                            [&](std::size_t o) { return names_something(l, o); })) {
+      // (the opening clause, after a call that names nothing: "Robot, before the Stube, …")
+      const std::size_t pc = pos(c);
+      order.erase(order.begin() + static_cast<long>(pc));
+      order.insert(order.begin() + static_cast<long>(pc) + 1, c);
     }
   }
   // ", travelling through X" after a motion: a waypoint of that motion, so it comes first.

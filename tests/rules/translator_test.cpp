@@ -952,6 +952,92 @@ TEST(rules_translator, new_domain_described_by_position_owner_and_number) {
   expect_world(stables_toml, "stables.toml", stables_cases);
 }
 
+// A market hall whose places are said by the words of their descriptions: a second name
+// after a comma with its describing word, a name in the opening parentheses, whose a place
+// is, and a word every description uses, which names the hall itself.
+constexpr const char* market_toml = R"toml(
+name = "markethall"
+syntax = "infix"
+description = "A robot carries laundry and crates around a covered town market hall."
+[[proposition]]
+name = "fish_market"
+description = "The fish market at the back of the hall."
+[[proposition]]
+name = "market_office"
+description = "The market office at the back of the hall."
+[[proposition]]
+name = "fruit_and_veg"
+description = "The fruit and veg stalls (the greengrocers) in the middle of the hall."
+[[proposition]]
+name = "entrance_1"
+description = "Entrance 1, the main doors of the hall onto the high street."
+[[proposition]]
+name = "entrance_2"
+description = "Entrance 2, the side doors of the hall onto Church Lane."
+[[proposition]]
+name = "charging_bay"
+description = "The charging bay, the robot's own charger and dock by the office."
+[[proposition]]
+name = "hall_kitchen"
+description = "The hall kitchen where the stallholders make tea."
+[[proposition]]
+name = "laundrette"
+description = "The laundrette, the laundry room with the washing machines."
+[[proposition]]
+name = "helipad"
+description = "The helipad, the landing pad below the roof of the hall."
+[[proposition]]
+name = "main_stage"
+description = "The main stage where the bands play."
+[[proposition]]
+name = "stage_door"
+description = "The stage door where the bands come in."
+[[proposition]]
+name = "block_a"
+description = "Block A, the first of the two lettered storage blocks."
+[[proposition]]
+name = "block_b"
+description = "Block B, the second of the two lettered storage blocks."
+[[proposition]]
+name = "saleroom"
+[[proposition]]
+name = "collection_desk"
+)toml";
+
+const expectation market_cases[] = {
+    // a call that asks the robot over to the caller
+    {"", "Robot, fish market here. Come straight over please. Over.", "F fish_market"},
+    // an opening "before" clause after a call that names nothing
+    {"", "Robot, before the fish market, go to the market office.",
+     "F (market_office & F fish_market)"},
+    // a department in the plural after a preposition
+    {"", "take the crate to collections", "F collection_desk"},
+    // one of a kind is no place
+    {"", "the saleroom is off limits. there's a sale on", "G !saleroom"},
+    // the renamed phrase's head after "the"; the -ing noun before a noun
+    {"", "land on the pad and stay there", "F G helipad"},
+    // the renamed phrase with its describing word, and that word with the name's head
+    {"", "nevr use the side entrance", "G !entrance_2"},
+    {"", "remain at the main entrance", "G entrance_1"},
+    {"", "don't ever go out through the main doors", "G !entrance_1"},
+    // the other name in the opening parentheses
+    {"", "take these crates to the greengrocers", "F fruit_and_veg"},
+    // whose it is: "your dock", "your charger"
+    {"", "go back to your dock and stay there", "F G charging_bay"},
+    // a word of the domain's name is the whole place
+    {"", "The market is closed. Stay on your charger.", "G charging_bay"},
+    // a describing word three other descriptions use names where they all are
+    {"", "go to the kitchen, it is at the back of the hall", "F hall_kitchen"},
+    // a head noun others have only before their own head; domain words in the renamed phrase
+    {"", "patrol the stage and the laundry room", "G F main_stage & G F laundrette"},
+    // a lettered place by the ordinal its description gives
+    {"", "go to the second block", "F block_b"},
+};
+
+TEST(rules_translator, new_domain_said_by_its_descriptions) {
+  expect_world(market_toml, "markethall.toml", market_cases);
+}
+
 // Far more than a planning task: an error that says so, not an answer, whatever the shape.
 TEST(rules_translator, too_many_subgoals_is_an_error) {
   auto d = nlp::parse_domain(station_toml, "station.toml");
