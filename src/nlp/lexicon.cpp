@@ -1184,9 +1184,21 @@ lexicon::lexicon(const domain& d) {
     }
     return false;
   };
+  // (nor another place's one-word name in any form: "mooring" of a fuel berth beside the
+  // moorings)
+  auto names_another = [&](const std::string& w, std::uint32_t pi) {
+    for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
+      if (qi == pi) continue;
+      for (const auto& name : plain_phrases[qi]) {
+        if (name.size() == 1 && std::find(name[0].begin(), name[0].end(), w) != name[0].end())
+          return true;
+      }
+    }
+    return false;
+  };
   for (std::uint32_t pi = 0; pi < synonyms.of.size(); ++pi) {
     for (const std::string& syn : synonyms.of[pi]) {
-      if (part_of_another(syn, pi)) continue;
+      if (part_of_another(syn, pi) || names_another(syn, pi)) continue;
       std::string text = syn;
       std::replace(text.begin(), text.end(), '_', ' ');
       std::replace(text.begin(), text.end(), '-', ' ');  // WordNet's "merry-go-round"
@@ -1362,6 +1374,17 @@ lexicon::lexicon(const domain& d) {
         if (plain_words[pi].contains(w) || !own_word(w, pi) || w.size() < 3 || !lower_word(w))
           continue;
         for (const std::string& head : heads) described.claim(pi, w + " " + head);
+      }
+      // (and a phrase of two words before it, where no other description has the phrase:
+      // "the active collection vault" of "Cold vault 2, … which holds the active collection")
+      for (const auto& phrase : said[pi].phrases) {
+        if (phrase.size() != 2 || someones_name(phrase, pi) ||
+            std::any_of(phrase.begin(), phrase.end(), [&](const std::string& w) {
+              return plain_words[pi].contains(w) || !lower_word(w);
+            })) {
+          continue;
+        }
+        for (const std::string& head : heads) described.claim(pi, spaced(phrase) + " " + head);
       }
       for (const auto& phrase : said[pi].phrases) {
         const std::string& noun = phrase.back();

@@ -119,6 +119,11 @@ void drop_described(const detail::reader& r, labelling& out) {
     // running", "the chapel's glass", "there's a crowd", "we just sprayed"; "and then the camp"
     // is a goal)
     const clause& cl = out.clauses[before->clause];
+    // (a bound is a goal: "don't enter A until you've been to B, and don't enter B until …")
+    if (cl.link == link::until || cl.link == link::before || cl.link == link::after ||
+        cl.link == link::once) {
+      continue;
+    }
     bool spoken_of = false;
     for (std::size_t k = cl.first; k < cl.last; ++k) {
       const std::string_view w = r.word(k);

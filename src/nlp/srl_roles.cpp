@@ -492,6 +492,7 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
     const std::size_t c = clause_of(i);
     bool object = false;
     for (std::size_t k = j; k < out.clauses[c].last; ++k) object = object || r.mention(k) >= 0;
+    if (w == "park" && r.is(j, "up")) ++j;  // "and park up"
     const bool ends = j >= out.clauses[c].last || detail::is_punctuation(r.word(j)) ||
                       r.is(j, "for") || r.is(j, "forever") || r.is(j, "permanently") ||
                       r.is(j, "again") || r.is(j, "ever") || r.is(j, "and");

@@ -138,12 +138,24 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     if (w == "never" && !is_stop_word(r.word(i + 1))) c.neg = true;
     const detail::verb_entry v = r.verb(i);
     const std::string_view next = r.word(i + 1);
+    // (the particle past the one kept away: "keep the robot out of X", "keep it clear of X")
+    std::size_t p = i + 1;
+    if (std::string_view(v.lemma) == "keep") {
+      if (r.is(p, "it") || r.is(p, "yourself") || r.is(p, "itself")) {
+        p += 1;
+      } else if (r.is(p, "the") && (r.is(p + 1, "robot") || r.is(p + 1, "drone") ||
+                                    r.is(p + 1, "rover") || r.is(p + 1, "bot"))) {
+        p += 2;
+      }
+    }
+    const std::string_view particle = r.word(p);
     // ("stay well clear of X", "keep far away from X"; "stay out of X", but "stay out there"
     // is staying)
-    const bool intensified = (next == "well" || next == "far" || next == "right") &&
-                             (r.is(i + 2, "clear") || r.is(i + 2, "away"));
-    const bool away = next == "away" || next == "clear" || next == "off" || intensified ||
-                      (next == "out" && !r.is(i + 2, "there") && !r.is(i + 2, "here"));
+    const bool intensified = (particle == "well" || particle == "far" || particle == "right") &&
+                             (r.is(p + 1, "clear") || r.is(p + 1, "away"));
+    const bool away = particle == "away" || particle == "clear" || particle == "off" ||
+                      intensified ||
+                      (particle == "out" && !r.is(p + 1, "there") && !r.is(p + 1, "here"));
     if (v.kind == verb_kind::avoid || ((v.kind == verb_kind::maintain || w == "steer") && away)) {
       c.avoid = true;
     } else if (v.kind == verb_kind::maintain && std::string_view(v.lemma) == "keep" &&
@@ -169,7 +181,8 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                (next == "there" || next == "here" || next == "at" || next == "in" ||
                 next == "tight" ||  // "sit tight at X"
                 next == "on" || next == "over" || next == "above" || next == "by" ||
-                next == "inside" || next == "around" || next == "about") &&
+                next == "inside" || next == "around" || next == "about" ||
+                (w == "park" && next == "up")) &&  // "park up there"
                !describes_a_thing(r, i)) {
       c.maintain = true;  // "hover there", "park here", "keep hovering at X"
     } else if (w == "stop" && (next == "there" || next == "here") && r.mention(i + 1) >= 0) {

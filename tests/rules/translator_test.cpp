@@ -1002,6 +1002,17 @@ description = "Block B, the second of the two lettered storage blocks."
 name = "saleroom"
 [[proposition]]
 name = "collection_desk"
+[[proposition]]
+name = "moorings"
+[[proposition]]
+name = "fuel_pontoon"
+phrases = ["fuel berth"]
+[[proposition]]
+name = "cold_vault_1"
+description = "Cold vault 1, which holds the base collection."
+[[proposition]]
+name = "cold_vault_2"
+description = "Cold vault 2, which holds the active collection."
 )toml";
 
 const expectation market_cases[] = {
@@ -1032,6 +1043,18 @@ const expectation market_cases[] = {
     {"", "patrol the stage and the laundry room", "G F main_stage & G F laundrette"},
     // a lettered place by the ordinal its description gives
     {"", "go to the second block", "F block_b"},
+    // another place's one-word name is no synonym ("mooring" of a berth)
+    {"", "keep patrolling the moorings", "G F moorings"},
+    // a phrase of the description before the name's head noun
+    {"", "the active collection vault needs a count, go there", "F cold_vault_2"},
+    // two bounds in a row, the first one's goal avoided in the second
+    {"",
+     "Don't enter vault 1 until you've been to the saleroom, and don't enter the saleroom until "
+     "you've been to the market office.",
+     "(!cold_vault_1 U saleroom) & (!saleroom U market_office)"},
+    // keeping the robot out of a place; parking up
+    {"", "keep the robot out of the fish market", "G !fish_market"},
+    {"", "head to the moorings and park up", "F G moorings"},
 };
 
 TEST(rules_translator, new_domain_said_by_its_descriptions) {
