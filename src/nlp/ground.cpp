@@ -374,8 +374,9 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   // A lone word before a number names that number's place, not its own ("class 2" where
   // "class 1" is a phrase of the first classroom).
   if (e.lone_word != detail::entry::lone::none && !next.empty() && next[0] >= '0' &&
-      next[0] <= '9') {
-    return false;
+      next[0] <= '9' &&
+      !(i + 2 < tokens.size() && (tokens[i + 2].norm == "." || tokens[i + 2].norm == ")"))) {
+    return false;  // (but "3. customs 4. ramp office" numbers a list)
   }
   // ("stay there for good" beside a goods yard)
   if (written == "good" && i > 0 && tokens[i - 1].norm == "for") return false;
@@ -405,9 +406,14 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   auto list_item = [&] {
     std::size_t b = i;
     if (b > 0 && tokens[b - 1].norm == "the") --b;
-    const bool after_list = b > 0 && (tokens[b - 1].norm == "," || tokens[b - 1].norm == "then");
-    return after_list &&
-           (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]) || next == "then");
+    // (or a numbered item: "3. customs 4. ramp office")
+    const bool numbered_item = b >= 2 && (tokens[b - 1].norm == "." || tokens[b - 1].norm == ")") &&
+                               !tokens[b - 2].norm.empty() && tokens[b - 2].norm[0] >= '0' &&
+                               tokens[b - 2].norm[0] <= '9';
+    const bool after_list =
+        b > 0 && (tokens[b - 1].norm == "," || tokens[b - 1].norm == "then" || numbered_item);
+    return after_list && (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]) ||
+                          next == "then" || (numbered_item && next[0] >= '0' && next[0] <= '9'));
   };
   // (and so does one a list's order or a bound ends: "before housekeeping", "after sorting.")
   const bool bound = i > 0 &&
@@ -485,8 +491,21 @@ void add_elided(const lexicon& lex, const std::vector<token>& tokens,
     }
     // Forwards: "[landmark one] and two".
     at = g.mentions[mi].last;
-    while (at + 1 < tokens.size() && coordinator(tokens[at]) && !used[at + 1] &&
-           !tokens[at + 1].punct) {
+    auto number = [&](std::size_t k) {
+      return k < tokens.size() && !tokens[k].punct && !tokens[k].norm.empty() &&
+             tokens[k].norm[0] >= '0' && tokens[k].norm[0] <= '9';
+    };
+    while (at + 1 < tokens.size()) {
+      // (numbers listed without commas: "stands 1 2 and 3")
+      if (number(at) && !used[at] && number(g.mentions[mi].last - 1) &&
+          coordinator(tokens[at + 1])) {
+        const entry* variant = find_variant(at, false);
+        if (variant == nullptr) break;
+        add(at, variant);
+        at += 1;
+        continue;
+      }
+      if (!coordinator(tokens[at]) || used[at + 1] || tokens[at + 1].punct) break;
       const entry* variant = find_variant(at + 1, false);
       if (variant == nullptr) break;
       add(at + 1, variant);

@@ -999,6 +999,12 @@ description = "Block A, the first of the two lettered storage blocks."
 name = "block_b"
 description = "Block B, the second of the two lettered storage blocks."
 [[proposition]]
+name = "stall_1"
+[[proposition]]
+name = "stall_2"
+[[proposition]]
+name = "stall_3"
+[[proposition]]
 name = "saleroom"
 [[proposition]]
 name = "collection_desk"
@@ -1055,6 +1061,10 @@ const expectation market_cases[] = {
     // keeping the robot out of a place; parking up
     {"", "keep the robot out of the fish market", "G !fish_market"},
     {"", "head to the moorings and park up", "F G moorings"},
+    // numbers listed without commas; a numbered list's items
+    {"", "patrol stalls 1 2 and 3", "G F stall_1 & G F stall_2 & G F stall_3"},
+    {"", "1. the fish market 2. collections 3. the saleroom",
+     "F (fish_market & F (collection_desk & F saleroom))"},
 };
 
 TEST(rules_translator, new_domain_said_by_its_descriptions) {
