@@ -327,6 +327,13 @@ description_words read_description(std::string_view text) {
         !function_word(tokens[k + 1].lemma)) {
       key = w;
     }
+    // (and a plural whose singular is a verb of planning is the things as written: "the
+    // skips", not "skip")
+    if (const std::string& w = tokens[k].norm; function_word(key) && w.size() >= 5 &&
+                                               w.ends_with('s') && w != tokens[k].lemma &&
+                                               !function_word(w) && is_english_noun(key)) {
+      key = w;
+    }
     return key;
   };
   auto content = [&](std::size_t k) {
@@ -1421,6 +1428,16 @@ lexicon::lexicon(const domain& d) {
       for (const auto& [before, alias] : said[pi].aliases) {
         if (plain_words[pi].contains(before) || said[pi].opening_aliases.contains(alias)) {
           described.claim(pi, alias);
+          // (and its describing word where one goes, when it is its own: "the bins" of "(the
+          // bin compound)")
+          if (const std::size_t space = alias.find(' ');
+              space != std::string::npos && alias.find(' ', space + 1) == std::string::npos) {
+            const std::string modifier = match_key(lemmatize(alias.substr(0, space)));
+            if (own_word(modifier, pi) && !plain_words[pi].contains(modifier) &&
+                is_english_noun(modifier) && !names_a_being(modifier)) {
+              where_one_goes.claim(pi, modifier);
+            }
+          }
         }
         // (after the head noun of a numbered family, with the member's number: "the three
         // numbered team garages (pit boxes)" makes "box 2" of garage 2)
@@ -1502,6 +1519,12 @@ lexicon::lexicon(const domain& d) {
         if (auto compiled = compile_phrase(text); compiled) {
           add(pi, *compiled, text, true);
           entries.back().located = true;
+          // (said as written where its lemma is a function word: "the skips")
+          if (compiled->body.size() == 1 && compiled->body[0].size() >= 1 &&
+              compiled->body[0][0] != text && function_word(compiled->body[0][0])) {
+            entries.back().written = text;
+            entries.back().written_only = true;
+          }
         }
       }
     }

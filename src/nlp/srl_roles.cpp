@@ -465,7 +465,9 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
     // (a "before" clause only when it opens its sentence and the command follows in it)
     const bool before = out.clauses[c].link == link::before &&
                         (c == 0 || out.clauses[c].sentence) && !out.clauses[c + 1].sentence;
-    if (out.clauses[c].link != link::until && !before) continue;
+    // (and an "until" clause bounds no next sentence: "Do not enter A until you have been to B.
+    // Never go to C.")
+    if ((out.clauses[c].link != link::until || out.clauses[c + 1].sentence) && !before) continue;
     const nlp::link next = out.clauses[c + 1].link;
     if (next != link::then && next != link::none) continue;
     if (next == link::then && !out.clauses[c + 1].cue.empty()) continue;

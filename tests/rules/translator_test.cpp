@@ -999,6 +999,9 @@ description = "Block A, the first of the two lettered storage blocks."
 name = "block_b"
 description = "Block B, the second of the two lettered storage blocks."
 [[proposition]]
+name = "waste_compound"
+description = "The waste compound (the bin compound) with the skips."
+[[proposition]]
 name = "stall_1"
 [[proposition]]
 name = "stall_2"
@@ -1063,6 +1066,12 @@ const expectation market_cases[] = {
     {"", "head to the moorings and park up", "F G moorings"},
     // numbers listed without commas; a numbered list's items
     {"", "patrol stalls 1 2 and 3", "G F stall_1 & G F stall_2 & G F stall_3"},
+    // a trailing "until" bounds no next sentence
+    {"", "Do not enter stall 1 until you have been to stall 2. Never go to stall 3.",
+     "(!stall_1 U stall_2) & G !stall_3"},
+    // a parenthesised name's describing word, and a plural whose singular is a verb
+    {"", "head to the bins then the saleroom", "F (waste_compound & F saleroom)"},
+    {"", "shuttle between the skips and the saleroom", "G F waste_compound & G F saleroom"},
     {"", "1. the fish market 2. collections 3. the saleroom",
      "F (fish_market & F (collection_desk & F saleroom))"},
 };
