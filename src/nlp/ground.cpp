@@ -232,7 +232,8 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
          before == "near" || before == "towards" || before == "toward" || before == "into" ||
          before == "from" || before == "by" || before == "around" || before == "beside" ||
          before == "over" || before == "above" || before == "under" || before == "and" ||
-         before == "or" || before == "in" || before == "between";
+         before == "or" || before == "in" || before == "between" || before == "either" ||
+         (before == "of" && b > 0 && tokens[b - 1].norm == "way");  // "by way of packing"
 }
 
 bool coordinator(const token& t) {

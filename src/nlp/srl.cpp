@@ -256,7 +256,10 @@ void drop_callers(const detail::reader& r, labelling& out) {
           r.is(k, "us") || come_over ||
           (r.is(k, "here") && (r.is(k - 1, "in") || r.is(k - 1, "over") || r.is(k - 1, "back") ||
                                r.is(k - 1, "you") || r.is(k - 1, "up") || r.is(k - 1, "down") ||
-                               r.verb(k - 1).kind == detail::verb_kind::motion));
+                               r.verb(k - 1).kind == detail::verb_kind::motion ||
+                               // ("then bring it here")
+                               ((r.is(k - 1, "it") || r.is(k - 1, "them")) && k >= 2 &&
+                                r.verb(k - 2).kind == detail::verb_kind::carry)));
       at = k;
     }
     if (!asked_over) {

@@ -524,7 +524,9 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
     if (names_in[c]) return false;
     for (std::size_t i = out.clauses[c].first; i < out.clauses[c].last; ++i) {
       if (r.is(i, "end") || r.is(i, "rest") || r.is(i, "finish") || r.is(i, "forever") ||
-          r.is(i, "notice") || r.is(i, "otherwise") || r.is(i, "closing")) {
+          r.is(i, "notice") || r.is(i, "otherwise") || r.is(i, "closing") ||
+          // ("till the session ends", "until the shift finishes")
+          r.is(i, "ends") || r.is(i, "finishes") || r.is(i, "closes")) {
         return true;
       }
     }

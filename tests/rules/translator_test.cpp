@@ -1002,6 +1002,8 @@ description = "Block B, the second of the two lettered storage blocks."
 name = "waste_compound"
 description = "The waste compound (the bin compound) with the skips."
 [[proposition]]
+name = "packing_room"
+[[proposition]]
 name = "stall_1"
 [[proposition]]
 name = "stall_2"
@@ -1072,6 +1074,15 @@ const expectation market_cases[] = {
     // a parenthesised name's describing word, and a plural whose singular is a verb
     {"", "head to the bins then the saleroom", "F (waste_compound & F saleroom)"},
     {"", "shuttle between the skips and the saleroom", "G F waste_compound & G F saleroom"},
+    // a name's -ing word after "by way of" and "either"
+    {"", "get to the saleroom by way of packing", "F (packing_room & F saleroom)"},
+    {"", "don't go into the saleroom until you've been to either packing or the market office",
+     "!saleroom U (packing_room | market_office)"},
+    // "bring it here" asks the robot to the caller
+    {"", "Robot, this is Tom in the saleroom. Collect the pallet at packing, then bring it here.",
+     "F (packing_room & F saleroom)"},
+    // a stay until something ends that is no place
+    {"", "go to the saleroom and stay there till the session ends", "F G saleroom"},
     {"", "1. the fish market 2. collections 3. the saleroom",
      "F (fish_market & F (collection_desk & F saleroom))"},
 };
