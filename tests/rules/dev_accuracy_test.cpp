@@ -121,37 +121,37 @@ struct hand_written {
 };
 constexpr hand_written fourth_session[] = {
     {"heldout11/citydrone", 0.94},     // first look 94.7%
-    {"heldout12/mall", 0.95},          // 78.0%, no phrases
-    {"heldout13/station", 0.96},       // 89.3%
+    {"heldout12/mall", 0.96},          // 78.0%, no phrases
+    {"heldout13/station", 0.97},       // 89.3%
     {"heldout14/restaurant", 0.96},    // 92.0%
-    {"heldout15/museum", 0.94},        // 96.7%, three examples
+    {"heldout15/museum", 0.95},        // 96.7%, three examples
     {"heldout16/ship", 0.98},          // 93.3%, no phrases
-    {"heldout17/zoo", 0.92},           // 92.7%
+    {"heldout17/zoo", 0.94},           // 92.7%
     {"heldout18/vfarm", 0.96},         // 94.7%
     {"heldout19/apartments", 0.94},    // 75.3%
-    {"heldout20/site", 0.93},          // 88.0%
-    {"heldout21/library", 0.91},       // 88.0%
+    {"heldout20/site", 0.94},          // 88.0%
+    {"heldout21/library", 0.94},       // 88.0%
     {"heldout22/trainstation", 0.97},  // 84.7%
     {"heldout23/themepark", 0.94},     // 89.3%, no phrases
     {"heldout24/rover", 0.96},         // 96.0%
     {"heldout25/golf", 0.96},          // 90.7%
     {"heldout26/datacenter", 0.94},    // 92.7%
-    {"heldout27/ski", 0.94},           // 83.3%
-    {"heldout28/supermarket", 0.80},   // 74.7%, no phrases
-    {"heldout29/townnames", 0.96},     // 95.3%
-    {"heldout30/plant", 0.94},         // 95.3%
+    {"heldout27/ski", 0.95},           // 83.3%
+    {"heldout28/supermarket", 0.93},   // 74.7%, no phrases
+    {"heldout29/townnames", 0.97},     // 95.3%
+    {"heldout30/plant", 0.95},         // 95.3%
     {"heldout31/school", 0.92},        // 82.7%
     {"heldout32/garden", 0.94},        // 94.7%
     {"heldout33/venue", 0.94},         // 94.7%
     // written after most of the session's changes: first looks 94.0-99.3%
-    {"heldout34/studio", 0.97},      // 99.3%
-    {"heldout35/lab", 0.94},         // 95.3%
-    {"heldout36/reserve", 0.95},     // 95.3%, no phrases
-    {"heldout37/district", 0.94},    // 96.7%
+    {"heldout34/studio", 0.98},      // 99.3%
+    {"heldout35/lab", 0.95},         // 95.3%
+    {"heldout36/reserve", 0.96},     // 95.3%, no phrases
+    {"heldout37/district", 0.95},    // 96.7%
     {"heldout38/medcampus", 0.95},   // 96.7%
-    {"heldout39/terminal", 0.94},    // 94.0%, no phrases
-    {"heldout40/vineyard", 0.95},    // 96.7%
-    {"heldout41/tower", 0.94},       // 94.7%
+    {"heldout39/terminal", 0.96},    // 94.0%, no phrases
+    {"heldout40/vineyard", 0.97},    // 96.7%
+    {"heldout41/tower", 0.95},       // 94.7%
     {"heldout42/apron", 0.93},       // 95.3%
     {"heldout43/castle", 0.95},      // 95.3%, no phrases
     {"heldout44/yard", 0.96},        // 98.7%
@@ -159,7 +159,7 @@ constexpr hand_written fourth_session[] = {
     {"heldout46/ward", 0.93},        // 94.7%
     {"heldout47/campground", 0.96},  // 98.7%, no phrases
     {"heldout48/bank", 0.96},        // 98.0%
-    {"heldout49/solar", 0.93},       // 95.3%
+    {"heldout49/solar", 0.96},       // 95.3%
 };
 
 TEST(new_domains, fourth_session_worlds) {
@@ -170,29 +170,29 @@ TEST(new_domains, fourth_session_worlds) {
 // arrival (the first look in the comment); the floors sit two points under the figure
 // measured at the end of the session (raised so at the end of the sixth, where it gained).
 constexpr hand_written fifth_session[] = {
-    {"heldout50/platform", 0.90},  // 86.7%
+    {"heldout50/platform", 0.91},  // 86.7%
     {"heldout51/stadium", 0.91},   // 68.0%, no phrases
     {"heldout52/cruise", 0.94},    // 82.7%
-    {"heldout53/garden", 0.92},    // 64.0%, no phrases
+    {"heldout53/garden", 0.93},    // 64.0%, no phrases
     // written after the families, descriptions, reordered names and call signs
     {"heldout54/brewery", 0.90},     // 80.7%
     {"heldout55/waterworks", 0.97},  // 82.7%, no phrases
-    {"heldout56/dealer", 0.92},      // 92.7%
-    {"heldout57/backstage", 0.89},   // 78.0%, no phrases
+    {"heldout56/dealer", 0.93},      // 92.7%
+    {"heldout57/backstage", 0.90},   // 78.0%, no phrases
     // written after the first two batches' changes
     {"heldout58/depot", 0.92},         // 89.3%
-    {"heldout59/sportscentre", 0.94},  // 91.3%, no phrases
-    {"heldout60/cinema", 0.82},        // 81.3%
+    {"heldout59/sportscentre", 0.95},  // 91.3%, no phrases
+    {"heldout60/cinema", 0.84},        // 81.3%
     {"heldout61/recycling", 0.93},     // 88.7%, no phrases
     // written after the first three batches' changes
-    {"heldout62/firestation", 0.92},  // 91.3%
+    {"heldout62/firestation", 0.93},  // 91.3%
     {"heldout63/kitchen", 0.93},      // 92.0%, no phrases
     {"heldout64/orchard", 0.92},      // 90.0%
     {"heldout65/carpark", 0.86},      // 85.3%, no phrases
     // written after the first four batches' changes
     {"heldout66/marina", 0.94},    // 79.3%
-    {"heldout67/police", 0.85},    // 84.0%, no phrases
-    {"heldout68/newsroom", 0.92},  // 93.3%
+    {"heldout67/police", 0.86},    // 84.0%, no phrases
+    {"heldout68/newsroom", 0.94},  // 93.3%
     {"heldout69/dairy", 0.96},     // 97.3%, no phrases
     // written after the first five batches' changes
     {"heldout70/services", 0.92},    // 90.7%
@@ -201,21 +201,21 @@ constexpr hand_written fifth_session[] = {
     {"heldout73/rescue", 0.85},      // 87.3%, no phrases
     // written after the first six batches' changes
     {"heldout74/observatory", 0.97},  // 97.3%
-    {"heldout75/depot", 0.91},        // 76.7%, no phrases
+    {"heldout75/depot", 0.92},        // 76.7%, no phrases
     {"heldout76/pharma", 0.92},       // 75.3%
     {"heldout77/festival", 0.89},     // 82.0%, no phrases
     // written after the first seven batches' changes
     {"heldout78/ferry", 0.96},        // 96.0%
     {"heldout79/engbuilding", 0.94},  // 90.0%, no phrases
-    {"heldout80/quarry", 0.92},       // 90.7%
-    {"heldout81/carehome", 0.88},     // 87.3%, no phrases
+    {"heldout80/quarry", 0.94},       // 90.7%
+    {"heldout81/carehome", 0.90},     // 87.3%, no phrases
     // written after the first eight batches' changes
     {"heldout82/laundry", 0.92},   // 94.7%
     {"heldout83/cityhall", 0.92},  // 86.7%, no phrases
     {"heldout84/yard", 0.85},      // 73.3%
     {"heldout85/bakery", 0.96},    // 88.7%, no phrases
     // written after the first nine batches' changes
-    {"heldout86/arena", 0.91},  // 89.3%
+    {"heldout86/arena", 0.92},  // 89.3%
     {"heldout87/dam", 0.87},    // 80.7%, no phrases
     {"heldout88/union", 0.91},  // 91.3%
     {"heldout89/vet", 0.84},    // 70.0%, no phrases
@@ -236,42 +236,42 @@ TEST(new_domains, fifth_session_worlds) {
 constexpr hand_written sixth_session[] = {
     // scored at the session's start (7ac19de)
     {"heldout94/racecourse", 0.96},  // 92.0%, no phrases
-    {"heldout95/fishfarm", 0.92},    // 94.0%
+    {"heldout95/fishfarm", 0.94},    // 94.0%
     {"heldout96/conference", 0.94},  // 88.7%, no phrases
-    {"heldout97/distillery", 0.90},  // 80.0%
+    {"heldout97/distillery", 0.91},  // 80.0%
     // scored at d33292b
     {"heldout98/prison", 0.92},     // 76.0%, no phrases
     {"heldout99/shipyard", 0.96},   // 90.7%
     {"heldout100/spa", 0.92},       // 93.3%, no phrases
     {"heldout101/windfarm", 0.92},  // 93.3%
     // scored at 7e82981
-    {"heldout102/barracks", 0.89},      // 66.7%, no phrases
+    {"heldout102/barracks", 0.90},      // 66.7%, no phrases
     {"heldout103/refinery", 0.89},      // 89.3%
-    {"heldout104/gardencentre", 0.94},  // 78.7%
-    {"heldout105/circuit", 0.90},       // 83.3%, no phrases
+    {"heldout104/gardencentre", 0.95},  // 78.7%
+    {"heldout105/circuit", 0.92},       // 83.3%, no phrases
     // scored at 0f687a4
-    {"heldout106/studylib", 0.93},   // 90.7%, no phrases
-    {"heldout107/cargoport", 0.84},  // 86.0%
+    {"heldout106/studylib", 0.94},   // 90.7%, no phrases
+    {"heldout107/cargoport", 0.86},  // 86.0%
     {"heldout108/primary", 0.89},    // 58.7%, no phrases
     {"heldout109/winery", 0.95},     // 96.7%
     // scored at e1825e4
     {"heldout110/leisurepool", 0.85},  // 86.7%, no phrases
     {"heldout111/traindepot", 0.88},   // 85.3%
-    {"heldout112/emergency", 0.88},    // 90.7%, no phrases
+    {"heldout112/emergency", 0.92},    // 90.7%, no phrases
     {"heldout113/skipatrol", 0.93},    // 94.0%
     // scored at 06bde02
-    {"heldout114/parcelhub", 0.90},   // 75.3%, no phrases
-    {"heldout115/safaripark", 0.87},  // 88.7%
-    {"heldout116/courthouse", 0.92},  // 94.7%, no phrases
+    {"heldout114/parcelhub", 0.91},   // 75.3%, no phrases
+    {"heldout115/safaripark", 0.88},  // 88.7%
+    {"heldout116/courthouse", 0.94},  // 94.7%, no phrases
     {"heldout117/growfarm", 0.92},    // 94.0%
     // scored on the session's final translator (e042703): first looks and figures alike
-    {"heldout118/hotelboh", 0.72},     // 74.0%, no phrases
+    {"heldout118/hotelboh", 0.96},     // 74.0%, no phrases
     {"heldout119/tunnelsite", 0.94},   // 96.7%
     {"heldout120/deptstore", 0.87},    // 89.3%, no phrases
     {"heldout121/polarbase", 0.92},    // 94.7%
-    {"heldout122/opera", 0.75},        // 77.3%, no phrases
-    {"heldout123/sewageworks", 0.92},  // 94.7%
-    {"heldout124/shelter", 0.90},      // 92.0%, no phrases
+    {"heldout122/opera", 0.94},        // 77.3%, no phrases
+    {"heldout123/sewageworks", 0.93},  // 94.7%
+    {"heldout124/shelter", 0.91},      // 92.0%, no phrases
     {"heldout125/lifeboat", 0.88},     // 90.0%
 };
 
@@ -282,13 +282,48 @@ TEST(new_domains, sixth_session_worlds) {
 // Written in the seventh session the same way, each scored once on arrival (the first look in
 // the comment); the floors sit two points under the figure measured at the end of the session.
 constexpr hand_written seventh_session[] = {
-    // scored at the session's start (693a7f1)
-    {"heldout126/digsite", 0.92},      // 94.0%
-    {"heldout127/monastery", 0.82},    // 84.7%, no phrases
-    {"heldout128/launchsite", 0.84},   // 86.7%
-    {"heldout129/equestrian", 0.69},   // 71.3%, no phrases
-    {"heldout130/textilemill", 0.82},  // 84.7%
-    {"heldout131/halls", 0.86},        // 88.0%, no phrases
+    // scored at 693a7f1
+    {"heldout126/digsite", 0.96},      // 94.0%
+    {"heldout127/monastery", 0.94},    // 84.7%, no phrases
+    {"heldout128/launchsite", 0.91},   // 86.7%
+    {"heldout129/equestrian", 0.94},   // 71.3%, no phrases
+    {"heldout130/textilemill", 0.92},  // 84.7%
+    {"heldout131/halls", 0.91},        // 88.0%, no phrases
+    // scored at 3960c72
+    {"heldout132/ambulance", 0.92},  // 94.7%
+    {"heldout133/auction", 0.89},    // 82.7%, no phrases
+    {"heldout134/icerink", 0.92},    // 92.7%
+    {"heldout135/busgarage", 0.90},  // 92.0%, no phrases
+    {"heldout136/teaestate", 0.93},  // 95.3%
+    {"heldout137/refuge", 0.97},     // 88.0%, no phrases
+    // scored on the translator of 3960c72 (committed as 23a5095)
+    {"heldout138/seedbank", 0.88},      // 88.0%
+    {"heldout139/firetraining", 0.88},  // 88.7%, no phrases
+    {"heldout140/bowling", 0.93},       // 95.3%
+    {"heldout141/allotments", 0.88},    // 90.0%, no phrases
+    {"heldout142/gliding", 0.90},       // 91.3%
+    {"heldout143/markethall", 0.91},    // 80.7%, no phrases
+    // scored at 2660be5
+    {"heldout144/powerstation", 0.90},   // 91.3%
+    {"heldout145/embassy", 0.90},        // 92.0%, no phrases
+    {"heldout146/traininground", 0.95},  // 97.3%
+    {"heldout147/palace", 0.96},         // 98.0%, no phrases
+    {"heldout148/boatyard", 0.94},       // 80.7%
+    {"heldout149/retirement", 0.90},     // 92.0%, no phrases
+    // scored at f923d97
+    {"heldout150/rowingclub", 0.92},  // 93.3%
+    {"heldout151/artcollege", 0.94},  // 96.7%, no phrases
+    {"heldout152/chocolate", 0.94},   // 93.3%
+    {"heldout153/broadcast", 0.94},   // 95.3%, no phrases
+    {"heldout154/bikepark", 0.93},    // 95.3%
+    {"heldout155/showground", 0.91},  // 82.7%, no phrases
+    // scored at 15ca888
+    {"heldout156/karttrack", 0.90},      // 92.7%
+    {"heldout157/sciencecentre", 0.97},  // 99.3%, no phrases
+    {"heldout158/recordscentre", 0.98},  // 100.0%
+    {"heldout159/sawmill", 0.88},        // 90.0%, no phrases
+    {"heldout160/pottery", 0.95},        // 97.3%
+    {"heldout161/hopfarm", 0.93},        // 95.3%, no phrases
 };
 
 TEST(new_domains, seventh_session_worlds) {
