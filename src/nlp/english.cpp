@@ -149,9 +149,8 @@ std::string synset_at(long offset) {
 namespace {
 
 // The lexicographer files of a noun's first two senses that are no proper name (data.noun:
-// synset_offset lex_filenum
-// ...), -1 where WordNet has none. Read once per lemma: the grounder asks of the words of every
-// instruction, so each answer is kept rather than sought in data.noun again.
+// synset_offset lex_filenum ...), -1 where WordNet has none. Read once per lemma: the grounder asks
+// of the words of every instruction, so each answer is kept rather than sought in data.noun again.
 std::array<int, 2> sense_files(std::string_view lemma) {
   const auto it = loaded().nouns.find(lemma);
   if (it == loaded().nouns.end()) return {-1, -1};

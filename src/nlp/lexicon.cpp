@@ -438,7 +438,7 @@ description_words read_description(std::string_view text) {
     while (end < tokens.size() && !tokens[end].punct && generic_adjective(key_of(end))) ++end;
     // (and a second one joined to it: "the gym and sports hall")
     for (int joined = 0; joined < 2; ++joined) {
-      std::size_t first = end;
+      const std::size_t first = end;
       // (a word of position may open it: "the back block", "the top paddock")
       if (end + 1 < tokens.size() && opening_modifier(tokens[end].norm) && content(end + 1) &&
           is_english_noun(key_of(end + 1))) {
@@ -479,7 +479,8 @@ description_words read_description(std::string_view text) {
       }
       // (but what belongs to someone, in the plural, is a thing there: "the trams' underframes")
       const bool owned_things = possessor < tokens.size() && joined == 0 && phrase.size() == 1 &&
-                                tokens[end - 1].norm != tokens[end - 1].lemma;
+                                tokens[end - 1].norm != tokens[end - 1].lemma &&
+                                tokens[end - 1].norm.ends_with('s');
       if (!owned_things) out.phrases.push_back(std::move(phrase));
       if (end + 1 >= tokens.size() || tokens[end].norm != "and" || !content(end + 1)) break;
       ++end;
@@ -1382,7 +1383,7 @@ lexicon::lexicon(const domain& d) {
           continue;
         for (const std::string& head : heads) described.claim(pi, w + " " + head);
       }
-      // (and a phrase of two words before it, where no other description has the phrase:
+      // (and a phrase of two words before it, where no other place claims the same:
       // "the active collection vault" of "Cold vault 2, … which holds the active collection")
       for (const auto& phrase : said[pi].phrases) {
         if (phrase.size() != 2 || someones_name(phrase, pi) ||

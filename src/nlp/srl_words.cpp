@@ -182,7 +182,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
                 next == "tight" ||  // "sit tight at X"
                 next == "on" || next == "over" || next == "above" || next == "by" ||
                 next == "inside" || next == "around" || next == "about" ||
-                (w == "park" && next == "up")) &&  // "park up there"
+                (w == "park" && next == "up")) &&  // "park up at X"
                !describes_a_thing(r, i)) {
       c.maintain = true;  // "hover there", "park here", "keep hovering at X"
     } else if (w == "stop" && (next == "there" || next == "here") && r.mention(i + 1) >= 0) {
