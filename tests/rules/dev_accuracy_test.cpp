@@ -324,6 +324,15 @@ constexpr hand_written seventh_session[] = {
     {"heldout159/sawmill", 0.88},        // 90.0%, no phrases
     {"heldout160/pottery", 0.95},        // 97.3%
     {"heldout161/hopfarm", 0.93},        // 95.3%, no phrases
+    // scored on the session's final translator (df7e02f): first looks and figures alike
+    {"heldout162/cricketground", 0.85},  // 87.3%
+    {"heldout163/watersports", 0.92},    // 94.7%, no phrases
+    {"heldout164/lighthouse", 0.85},     // 87.3%
+    {"heldout165/spacestation", 0.90},   // 92.0%, no phrases
+    {"heldout166/creamery", 0.94},       // 96.7%
+    {"heldout167/miningmuseum", 0.91},   // 93.3%, no phrases
+    {"heldout168/glassworks", 0.90},     // 92.7%
+    {"heldout169/farmshop", 0.92},       // 94.0%, no phrases
 };
 
 TEST(new_domains, seventh_session_worlds) {
