@@ -394,8 +394,17 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   }
   // (a name's word in -ing said in another form is the verb: "we'll load you up" beside a
   // loading bay)
+  // (but a noun after "the" is the place: "head for the dock" beside a docking port)
+  const bool determined =
+      i > 0 &&
+      (tokens[i - 1].norm == "the" || tokens[i - 1].norm == "your" ||
+       tokens[i - 1].norm == "its") &&
+      written == t.lemma && detail::is_english_noun(written) && !detail::names_a_being(written) &&
+      !detail::may_name_a_person(written) &&
+      (next.empty() || tokens[i + 1].punct || !detail::is_english_noun(tokens[i + 1].lemma) ||
+       detail::function_word(detail::match_key(tokens[i + 1].lemma)));
   if (e.body.size() == 1 && e.written.ends_with("ing") && bare(written) != bare(e.written) &&
-      detail::is_english_word(written)) {
+      detail::is_english_word(written) && !determined) {
     return false;
   }
   const bool inflected = e.body.size() == 1 && written != t.lemma && written != e.phrase &&

@@ -47,7 +47,8 @@ const std::unordered_set<std::string_view>& function_words() {
       "within", "behind", "before", "after", "until", "till", "then", "and", "or", "but",
       "nor", "not", "never", "if", "when", "while", "once", "as", "so", "than", "also",
       "only", "just", "again", "always", "first", "finally", "now", "back", "be", "do",
-      "can", "will", "should", "must", "may", "might", "please", "way", "else", "either",
+      "can", "will", "should", "must", "may", "might", "could", "would", "shall", "please",
+      "way", "else", "either",
       "neither", "both", "more", "less", "very", "too", "ever", "also", "anywhere",
       "somewhere", "everywhere", "except", "until", "unless", "whilst", "along",
       // planning verbs: they precede a place but never describe one
@@ -967,6 +968,23 @@ lexicon::lexicon(const domain& d) {
         words_only = words_only && lower_word(w);
         if (!w.empty()) initials += w[0];
         fused += w;
+      }
+      // (a name of one word that is two nouns, said apart: "pit head" for the pithead)
+      if (phrase.size() == 1 && lower_word(phrase[0].back())) {
+        const std::string& w = phrase[0].back();
+        if (const std::size_t k = noun_split(w, 3); k != 0 && w.size() - k >= 3) {
+          spoken.claim(pi, w.substr(0, k) + " " + w.substr(k));
+        }
+      }
+      // (a name of one long word clipped to a short form that is no word: "the pav" for the
+      // pavilion)
+      if (phrase.size() == 1 && lower_word(phrase[0].back()) && phrase[0].back().size() >= 7) {
+        for (std::size_t len = 3; len <= 4; ++len) {
+          const std::string clipped = phrase[0].back().substr(0, len);
+          if (!is_english_word(clipped) && !function_word(clipped) &&
+              !common_two_letter_word(clipped))
+            spoken.claim(pi, clipped);
+        }
       }
       // ("p2" for "platform 2", "b7" for "berth 7")
       if (phrase.size() == 2 && lower_word(phrase[0].back()) && numeric_key(phrase[1].front()) &&

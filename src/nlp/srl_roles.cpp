@@ -525,8 +525,10 @@ void label_roles(const reader& r, const std::vector<bool>& aside, labelling& out
     for (std::size_t i = out.clauses[c].first; i < out.clauses[c].last; ++i) {
       if (r.is(i, "end") || r.is(i, "rest") || r.is(i, "finish") || r.is(i, "forever") ||
           r.is(i, "notice") || r.is(i, "otherwise") || r.is(i, "closing") ||
-          // ("till the session ends", "until the shift finishes")
-          r.is(i, "ends") || r.is(i, "finishes") || r.is(i, "closes")) {
+          // ("till the session ends", "until the shift finishes", "till we call")
+          r.is(i, "ends") || r.is(i, "finishes") || r.is(i, "closes") ||
+          ((r.is(i, "we") || r.is(i, "i") || r.is(i, "someone")) && i + 1 < out.clauses[c].last &&
+           (r.is(i + 1, "call") || r.is(i + 1, "say") || r.is(i + 1, "tell")))) {
         return true;
       }
     }

@@ -917,6 +917,8 @@ name = "pit_1"
 description = "Maintenance pit 1, where the trams' underframes are inspected."
 [[proposition]]
 name = "pit_2"
+[[proposition]]
+name = "docking_port"
 )toml";
 
 const expectation stables_cases[] = {
@@ -946,6 +948,8 @@ const expectation stables_cases[] = {
      "F stable_block_a & F pantry_7"},
     // what belongs to someone, in the plural, is a thing there
     {"", "inspect the underframe on pit 2", "F pit_2"},
+    // a noun after "the" beside a name's -ing word
+    {"", "head for the dock and stay there", "F G docking_port"},
 };
 
 TEST(rules_translator, new_domain_described_by_position_owner_and_number) {
@@ -1003,6 +1007,14 @@ name = "waste_compound"
 description = "The waste compound (the bin compound) with the skips."
 [[proposition]]
 name = "packing_room"
+[[proposition]]
+name = "mould_shop"
+[[proposition]]
+name = "pavilion"
+[[proposition]]
+name = "nets"
+[[proposition]]
+name = "pithead"
 [[proposition]]
 name = "stall_1"
 [[proposition]]
@@ -1083,6 +1095,13 @@ const expectation market_cases[] = {
      "F (packing_room & F saleroom)"},
     // a stay until something ends that is no place
     {"", "go to the saleroom and stay there till the session ends", "F G saleroom"},
+    {"", "go to the saleroom and wait there till we call", "F G saleroom"},
+    // "could" is no slip for "mould"
+    {"", "Could you go to the pavilion?", "F pavilion"},
+    // a long one-word name clipped, and a compound said apart
+    {"", "the nets then the pav", "F (nets & F pavilion)"},
+    {"", "go to the pit head", "F pithead"},
+
     {"", "1. the fish market 2. collections 3. the saleroom",
      "F (fish_market & F (collection_desk & F saleroom))"},
 };
