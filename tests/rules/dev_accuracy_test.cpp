@@ -124,7 +124,7 @@ constexpr hand_written fourth_session[] = {
     {"heldout12/mall", 0.96},          // 78.0%, no phrases
     {"heldout13/station", 0.97},       // 89.3%
     {"heldout14/restaurant", 0.96},    // 92.0%
-    {"heldout15/museum", 0.95},        // 96.7%, three examples
+    {"heldout15/museum", 0.96},        // 96.7%, three examples
     {"heldout16/ship", 0.98},          // 93.3%, no phrases
     {"heldout17/zoo", 0.94},           // 92.7%
     {"heldout18/vfarm", 0.96},         // 94.7%
@@ -180,7 +180,7 @@ constexpr hand_written fifth_session[] = {
     {"heldout56/dealer", 0.93},      // 92.7%
     {"heldout57/backstage", 0.90},   // 78.0%, no phrases
     // written after the first two batches' changes
-    {"heldout58/depot", 0.92},         // 89.3%
+    {"heldout58/depot", 0.93},         // 89.3%
     {"heldout59/sportscentre", 0.95},  // 91.3%, no phrases
     {"heldout60/cinema", 0.84},        // 81.3%
     {"heldout61/recycling", 0.93},     // 88.7%, no phrases
@@ -243,7 +243,7 @@ constexpr hand_written sixth_session[] = {
     {"heldout98/prison", 0.92},     // 76.0%, no phrases
     {"heldout99/shipyard", 0.96},   // 90.7%
     {"heldout100/spa", 0.92},       // 93.3%, no phrases
-    {"heldout101/windfarm", 0.92},  // 93.3%
+    {"heldout101/windfarm", 0.94},  // 93.3%
     // scored at 7e82981
     {"heldout102/barracks", 0.90},      // 66.7%, no phrases
     {"heldout103/refinery", 0.89},      // 89.3%
@@ -258,7 +258,7 @@ constexpr hand_written sixth_session[] = {
     {"heldout110/leisurepool", 0.85},  // 86.7%, no phrases
     {"heldout111/traindepot", 0.88},   // 85.3%
     {"heldout112/emergency", 0.92},    // 90.7%, no phrases
-    {"heldout113/skipatrol", 0.93},    // 94.0%
+    {"heldout113/skipatrol", 0.94},    // 94.0%
     // scored at 06bde02
     {"heldout114/parcelhub", 0.91},   // 75.3%, no phrases
     {"heldout115/safaripark", 0.88},  // 88.7%
@@ -267,7 +267,7 @@ constexpr hand_written sixth_session[] = {
     // scored on the session's final translator (e042703): first looks and figures alike
     {"heldout118/hotelboh", 0.96},     // 74.0%, no phrases
     {"heldout119/tunnelsite", 0.94},   // 96.7%
-    {"heldout120/deptstore", 0.87},    // 89.3%, no phrases
+    {"heldout120/deptstore", 0.88},    // 89.3%, no phrases
     {"heldout121/polarbase", 0.92},    // 94.7%
     {"heldout122/opera", 0.94},        // 77.3%, no phrases
     {"heldout123/sewageworks", 0.93},  // 94.7%
@@ -300,7 +300,7 @@ constexpr hand_written seventh_session[] = {
     {"heldout138/seedbank", 0.88},      // 88.0%
     {"heldout139/firetraining", 0.88},  // 88.7%, no phrases
     {"heldout140/bowling", 0.93},       // 95.3%
-    {"heldout141/allotments", 0.88},    // 90.0%, no phrases
+    {"heldout141/allotments", 0.89},    // 90.0%, no phrases
     {"heldout142/gliding", 0.90},       // 91.3%
     {"heldout143/markethall", 0.91},    // 80.7%, no phrases
     // scored at 2660be5
@@ -324,14 +324,14 @@ constexpr hand_written seventh_session[] = {
     {"heldout159/sawmill", 0.88},        // 90.0%, no phrases
     {"heldout160/pottery", 0.95},        // 97.3%
     {"heldout161/hopfarm", 0.93},        // 95.3%, no phrases
-    // scored on the session's final translator (df7e02f): first looks and figures alike
-    {"heldout162/cricketground", 0.85},  // 87.3%
+    // scored on df7e02f, before the session's last translator change (7205e38)
+    {"heldout162/cricketground", 0.89},  // 87.3%
     {"heldout163/watersports", 0.92},    // 94.7%, no phrases
     {"heldout164/lighthouse", 0.85},     // 87.3%
-    {"heldout165/spacestation", 0.90},   // 92.0%, no phrases
+    {"heldout165/spacestation", 0.92},   // 92.0%, no phrases
     {"heldout166/creamery", 0.94},       // 96.7%
-    {"heldout167/miningmuseum", 0.91},   // 93.3%, no phrases
-    {"heldout168/glassworks", 0.90},     // 92.7%
+    {"heldout167/miningmuseum", 0.92},   // 93.3%, no phrases
+    {"heldout168/glassworks", 0.94},     // 92.7%
     {"heldout169/farmshop", 0.92},       // 94.0%, no phrases
 };
 
