@@ -333,6 +333,13 @@ constexpr hand_written seventh_session[] = {
     {"heldout167/miningmuseum", 0.92},   // 93.3%, no phrases
     {"heldout168/glassworks", 0.94},     // 92.7%
     {"heldout169/farmshop", 0.92},       // 94.0%, no phrases
+    // scored on the session's final translator (7205e38): first looks and figures alike
+    {"heldout170/dental", 0.91},         // 93.3%
+    {"heldout171/concerthall", 0.96},    // 98.0%, no phrases
+    {"heldout172/soapfactory", 0.92},    // 94.0%
+    {"heldout173/birdsanctuary", 0.76},  // 78.7%, no phrases
+    {"heldout174/cablecar", 0.90},       // 92.7%
+    {"heldout175/tennisclub", 0.95},     // 97.3%, no phrases
 };
 
 TEST(new_domains, seventh_session_worlds) {
