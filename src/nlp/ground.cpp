@@ -236,6 +236,9 @@ bool located_after(const std::vector<token>& tokens, std::size_t i) {
          (before == "of" && b > 0 && tokens[b - 1].norm == "way");  // "by way of packing"
 }
 
+// Whether a word is written with a digit first: "3", "12", "3rd".
+bool starts_with_digit(std::string_view w) { return !w.empty() && w[0] >= '0' && w[0] <= '9'; }
+
 bool coordinator(const token& t) {
   return t.norm == "and" || t.norm == "or" || t.norm == "," || t.norm == "/" || t.norm == "&" ||
          t.norm == "nor";
@@ -374,8 +377,7 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   }
   // A lone word before a number names that number's place, not its own ("class 2" where
   // "class 1" is a phrase of the first classroom).
-  if (e.lone_word != detail::entry::lone::none && !next.empty() && next[0] >= '0' &&
-      next[0] <= '9' &&
+  if (e.lone_word != detail::entry::lone::none && starts_with_digit(next) &&
       !(i + 2 < tokens.size() && (tokens[i + 2].norm == "." || tokens[i + 2].norm == ")"))) {
     return false;  // (but "3. customs 4. ramp office" numbers a list)
   }
@@ -395,16 +397,17 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
   // (a name's word in -ing said in another form is the verb: "we'll load you up" beside a
   // loading bay)
   // (but a noun after "the" is the place: "head for the dock" beside a docking port)
-  const bool determined =
-      i > 0 &&
-      (tokens[i - 1].norm == "the" || tokens[i - 1].norm == "your" ||
-       tokens[i - 1].norm == "its") &&
-      written == t.lemma && detail::is_english_noun(written) && !detail::names_a_being(written) &&
-      !detail::may_name_a_person(written) &&
-      (next.empty() || tokens[i + 1].punct || !detail::is_english_noun(tokens[i + 1].lemma) ||
-       detail::function_word(detail::match_key(tokens[i + 1].lemma)));
+  const auto determined = [&] {
+    return i > 0 &&
+           (tokens[i - 1].norm == "the" || tokens[i - 1].norm == "your" ||
+            tokens[i - 1].norm == "its") &&
+           written == t.lemma && detail::is_english_noun(written) &&
+           !detail::names_a_being(written) && !detail::may_name_a_person(written) &&
+           (next.empty() || tokens[i + 1].punct || !detail::is_english_noun(tokens[i + 1].lemma) ||
+            detail::function_word(detail::match_key(tokens[i + 1].lemma)));
+  };
   if (e.body.size() == 1 && e.written.ends_with("ing") && bare(written) != bare(e.written) &&
-      detail::is_english_word(written) && !determined) {
+      detail::is_english_word(written) && !determined()) {
     return false;
   }
   const bool inflected = e.body.size() == 1 && written != t.lemma && written != e.phrase &&
@@ -418,12 +421,11 @@ bool derived_names_place(const entry& e, const std::vector<token>& tokens, std::
     if (b > 0 && tokens[b - 1].norm == "the") --b;
     // (or a numbered item: "3. customs 4. ramp office")
     const bool numbered_item = b >= 2 && (tokens[b - 1].norm == "." || tokens[b - 1].norm == ")") &&
-                               !tokens[b - 2].norm.empty() && tokens[b - 2].norm[0] >= '0' &&
-                               tokens[b - 2].norm[0] <= '9';
+                               starts_with_digit(tokens[b - 2].norm);
     const bool after_list =
         b > 0 && (tokens[b - 1].norm == "," || tokens[b - 1].norm == "then" || numbered_item);
     return after_list && (next.empty() || tokens[i + 1].punct || coordinator(tokens[i + 1]) ||
-                          next == "then" || (numbered_item && next[0] >= '0' && next[0] <= '9'));
+                          next == "then" || (numbered_item && starts_with_digit(next)));
   };
   // (and so does one a list's order or a bound ends: "before housekeeping", "after sorting.")
   const bool bound = i > 0 &&
@@ -502,8 +504,7 @@ void add_elided(const lexicon& lex, const std::vector<token>& tokens,
     // Forwards: "[landmark one] and two".
     at = g.mentions[mi].last;
     auto number = [&](std::size_t k) {
-      return k < tokens.size() && !tokens[k].punct && !tokens[k].norm.empty() &&
-             tokens[k].norm[0] >= '0' && tokens[k].norm[0] <= '9';
+      return k < tokens.size() && !tokens[k].punct && starts_with_digit(tokens[k].norm);
     };
     while (at + 1 < tokens.size()) {
       // (numbers listed without commas: "stands 1 2 and 3")

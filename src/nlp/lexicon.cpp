@@ -316,6 +316,10 @@ bool possessive(std::string_view w) { return w.size() > 2 && w.ends_with("'s"); 
 description_words read_description(std::string_view text) {
   description_words out;
   const std::vector<token> tokens = tokenize(text);
+  // (where the opening noun phrase, the one that names the place, ends)
+  const std::size_t first_punct = static_cast<std::size_t>(
+      std::find_if(tokens.begin(), tokens.end(), [](const token& t) { return t.punct; }) -
+      tokens.begin());
   // (irregular plurals by WordNet: "cacti")
   auto key_of = [&](std::size_t k) {
     const std::string& lemma = tokens[k].lemma;
@@ -357,9 +361,7 @@ description_words read_description(std::string_view text) {
     if (tokens[k].norm == "(" && k > 0 && !tokens[k - 1].punct) {
       // (in the opening noun phrase, the one that names the place, they name it whatever
       // the word before: "The fruit and veg stalls (the greengrocers)")
-      const bool opening =
-          k <= 6 && std::none_of(tokens.begin(), tokens.begin() + static_cast<std::ptrdiff_t>(k),
-                                 [](const token& t) { return t.punct; });
+      const bool opening = k <= 6 && k <= first_punct;
       const std::size_t had = out.aliases.size();
       read_aliases(tokens, k, out.aliases, key_of(k - 1));
       for (std::size_t a = had; opening && a < out.aliases.size(); ++a) {
@@ -462,9 +464,7 @@ description_words read_description(std::string_view text) {
       std::vector<std::string> phrase;
       for (std::size_t j = first; j < end; ++j) phrase.push_back(key_of(j));
       if (!related && phrase.size() >= 2) out.headed.push_back(phrase);
-      if (joined == 0 && k >= 2 && k <= 5 && tokens[k - 1].norm == "," &&
-          std::none_of(tokens.begin(), tokens.begin() + static_cast<std::ptrdiff_t>(k - 1),
-                       [](const token& t) { return t.punct; })) {
+      if (joined == 0 && k >= 2 && k <= 5 && tokens[k - 1].norm == "," && first_punct == k - 1) {
         out.renamed = phrase;
         // (with the describing word it opens with: "Entrance 1, the main doors")
         if (first == described_from + 1 && phrase.size() == 1) {
@@ -779,6 +779,11 @@ lexicon::lexicon(const domain& d) {
   for (std::uint32_t pi = 0; pi < d.propositions.size(); ++pi) {
     descriptions[pi] = read_description(d.propositions[pi].description);
   }
+  // (how many descriptions use each word)
+  std::unordered_map<std::string, std::size_t> descriptions_using;
+  for (const description_words& dw : descriptions) {
+    for (const std::string& w : dw.words) ++descriptions_using[w];
+  }
   auto in_name = [&](const std::string& w, std::uint32_t pi, bool head_only) {
     return std::any_of(name_phrases[pi].begin(), name_phrases[pi].end(), [&](const auto& body) {
       return std::any_of(head_only ? body.end() - 1 : body.begin(), body.end(),
@@ -880,10 +885,9 @@ lexicon::lexicon(const domain& d) {
       // all are, not this one: "the hut" of the hut terrace, at a refuge whose rooms are all
       // "of the hut")
       if (!ends_one) {
-        std::size_t elsewhere = 0;
-        for (std::uint32_t q = 0; q < descriptions.size(); ++q) {
-          if (q != pi && descriptions[q].words.contains(w)) ++elsewhere;
-        }
+        const auto it = descriptions_using.find(w);
+        const std::size_t elsewhere =
+            it == descriptions_using.end() ? 0 : it->second - descriptions[pi].words.contains(w);
         if (elsewhere >= 3) continue;
       }
       phrase_pattern p;
@@ -1210,21 +1214,34 @@ lexicon::lexicon(const domain& d) {
     }
     return false;
   };
-  // (nor another place's one-word name in any form: "mooring" of a fuel berth beside the
-  // moorings)
-  auto names_another = [&](const std::string& w, std::uint32_t pi) {
-    for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
-      if (qi == pi) continue;
-      for (const auto& name : plain_phrases[qi]) {
-        if (name.size() == 1 && std::find(name[0].begin(), name[0].end(), w) != name[0].end())
-          return true;
+  // Whether a phrase (match keys) is another place's name or has one inside; the names by
+  // their first word, so that a domain of hundreds is no square.
+  std::unordered_map<std::string,
+                     std::vector<std::pair<std::uint32_t, const std::vector<slot_words>*>>>
+      names_by_first;
+  for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
+    for (const auto& name : plain_phrases[qi]) {
+      if (!name.empty()) names_by_first[name[0].front()].emplace_back(qi, &name);
+    }
+  }
+  auto someones_name = [&](const std::vector<std::string>& phrase, std::uint32_t pi) {
+    for (std::size_t at = 0; at < phrase.size(); ++at) {
+      const auto it = names_by_first.find(phrase[at]);
+      if (it == names_by_first.end()) continue;
+      for (const auto& [qi, name] : it->second) {
+        if (qi == pi || at + name->size() > phrase.size()) continue;
+        bool all = true;
+        for (std::size_t j = 1; j < name->size() && all; ++j)
+          all = (*name)[j].front() == phrase[at + j];
+        if (all) return true;
       }
     }
     return false;
   };
   for (std::uint32_t pi = 0; pi < synonyms.of.size(); ++pi) {
     for (const std::string& syn : synonyms.of[pi]) {
-      if (part_of_another(syn, pi) || names_another(syn, pi)) continue;
+      // (nor another place's one-word name: "mooring" of a fuel berth beside the moorings)
+      if (part_of_another(syn, pi) || someones_name({syn}, pi)) continue;
       std::string text = syn;
       std::replace(text.begin(), text.end(), '_', ' ');
       std::replace(text.begin(), text.end(), '-', ' ');  // WordNet's "merry-go-round"
@@ -1295,22 +1312,6 @@ lexicon::lexicon(const domain& d) {
              !everywhere.contains(w);
     };
     claims described(d.propositions.size()), where_one_goes(d.propositions.size());
-    // (a phrase that is another place's name, or has one inside)
-    auto someones_name = [&](const std::vector<std::string>& phrase, std::uint32_t pi) {
-      for (std::uint32_t qi = 0; qi < plain_phrases.size(); ++qi) {
-        if (qi == pi) continue;
-        for (const auto& name : plain_phrases[qi]) {
-          if (name.size() > phrase.size()) continue;
-          for (std::size_t at = 0; at + name.size() <= phrase.size(); ++at) {
-            bool all = true;
-            for (std::size_t j = 0; j < name.size() && all; ++j)
-              all = name[j].front() == phrase[at + j];
-            if (all) return true;
-          }
-        }
-      }
-      return false;
-    };
     for (std::uint32_t pi = 0; pi < said.size(); ++pi) {
       for (std::vector<std::string> phrase : said[pi].phrases) {
         // (the noun phrase that renames it after a comma is its name, whatever its words:

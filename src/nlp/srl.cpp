@@ -145,12 +145,6 @@ void drop_described(const detail::reader& r, labelling& out) {
   drop_roles_at(out, dropped);
 }
 
-// The one addressed by a radio call or a message: "Drone, ...", "... to robot:".
-bool addressee(std::string_view w) {
-  return w == "robot" || w == "drone" || w == "rover" || w == "bot" || w == "unit" || w == "uav" ||
-         w == "agv" || w == "copter" || w == "vehicle";
-}
-
 // "You're at the post office now. Remain there.", "I need you at the front desk. Please don't
 // leave it.": where the robot is said to be already is no goal when it is to stay there.
 void drop_present_place(const detail::reader& r, labelling& out) {
@@ -179,7 +173,7 @@ void drop_present_place(const detail::reader& r, labelling& out) {
       you = you || r.is(k, "you") || r.is(k, "you're") || r.is(k, "youre") || r.is(k, "we're") ||
             r.is(k, "i'm") ||
             // ("The robot is stationed at the skate hire tonight. Do not leave it.")
-            (addressee(r.word(k)) && detail::is_copula(r.word(k + 1)));
+            (detail::addressee(r.word(k)) && detail::is_copula(r.word(k + 1)));
     }
     if (you && !verb_in(r, cl.first, l.first, "need")) dropped.push_back(l.first);
   }
@@ -204,12 +198,13 @@ void drop_callers(const detail::reader& r, labelling& out) {
         (after == "here" && (detail::sentence_mark(r.word(l.last + 1)) || r.is(l.last + 1, ",")));
     // (a call sign after the one called, with more said after it: "Drone, the helideck." alone
     // is an order)
-    const bool called = start >= 2 && r.is(start - 1, ",") && addressee(r.word(start - 2)) &&
+    const bool called = start >= 2 && r.is(start - 1, ",") &&
+                        detail::addressee(r.word(start - 2)) &&
                         (start == 2 || detail::sentence_mark(r.word(start - 3))) && ends &&
                         std::any_of(out.roles.begin(), out.roles.end(),
                                     [&](const role_label& o) { return o.first > l.last; });
     const bool here = after == "here" && ends;
-    const bool to_whom = after == "to" && addressee(r.word(l.last + 1)) &&
+    const bool to_whom = after == "to" && detail::addressee(r.word(l.last + 1)) &&
                          (start == 0 || detail::sentence_mark(r.word(start - 1)));
     // ("this is Dave at gate 2", "it's Tom in the nursery": a name, then where it is)
     // (or a person by what they do: "this is the fitter on road 1")
@@ -228,7 +223,7 @@ void drop_callers(const detail::reader& r, labelling& out) {
         named(start - 2) &&
         (r.is(said, "it's") ||
          (said >= 1 && r.is(said, "is") && (r.is(said - 1, "this") || r.is(said - 1, "it"))) ||
-         (said >= 1 && r.is(said, ",") && addressee(r.word(said - 1)) && ends));
+         (said >= 1 && r.is(said, ",") && detail::addressee(r.word(said - 1)) && ends));
     // ("bar manager here", "Robot, goods in staff here": a place and who speaks from it)
     const bool whose_here = r.is(l.last + 1, "here") && r.mention(l.last) < 0 &&
                             r.verb(l.last).kind == detail::verb_kind::none &&
@@ -239,7 +234,7 @@ void drop_callers(const detail::reader& r, labelling& out) {
     const bool this_is =
         start >= 2 && r.is(start - 1, "is") && r.is(start - 2, "this") && ends &&
         (start == 2 || r.is(start - 3, ",") || detail::sentence_mark(r.word(start - 3)) ||
-         (start >= 3 && addressee(r.word(start - 3))));
+         (start >= 3 && detail::addressee(r.word(start - 3))));
     if (!(called || here || to_whom || from_whom || whose_here || this_is)) continue;
     // (but a call that asks the robot over, "I need a hand in here", "come to us", names
     // its goal)

@@ -25,6 +25,8 @@ bool is_copula(std::string_view w);
 bool is_modal(std::string_view w);
 /// Words after a place that say it must not be entered: "X is off limits", "X is closed".
 bool is_forbidding_word(std::string_view w);
+/// The one addressed by a radio call or a message: "Drone, ...", "... to robot:".
+bool addressee(std::string_view w);
 
 // Reads one tokenised instruction; all helpers are bounds-checked so that any input is safe.
 class reader {

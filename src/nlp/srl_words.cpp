@@ -36,6 +36,11 @@ bool is_modal(std::string_view w) {
          w == "shall" || w == "has" || w == "have" || w == "needs";
 }
 
+bool addressee(std::string_view w) {
+  return w == "robot" || w == "drone" || w == "rover" || w == "bot" || w == "unit" || w == "uav" ||
+         w == "agv" || w == "copter" || w == "vehicle";
+}
+
 // Words after a place that say it must not be entered: "X is off limits", "X is closed".
 bool is_forbidding_word(std::string_view w) {
   return w == "forbidden" || w == "prohibited" || w == "closed" || w == "blocked" ||
@@ -143,8 +148,7 @@ cues read_cues(const reader& r, std::size_t from, std::size_t to) {
     if (std::string_view(v.lemma) == "keep") {
       if (r.is(p, "it") || r.is(p, "yourself") || r.is(p, "itself")) {
         p += 1;
-      } else if (r.is(p, "the") && (r.is(p + 1, "robot") || r.is(p + 1, "drone") ||
-                                    r.is(p + 1, "rover") || r.is(p + 1, "bot"))) {
+      } else if (r.is(p, "the") && addressee(r.word(p + 1))) {
         p += 2;
       }
     }
